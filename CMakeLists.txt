@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(holowalk VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HOLOWALK_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(HOLOWALK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HOLOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+include(cmake/holowalk.cmake)
+
+# Version and git revision, baked into the executable (holowalk --version).
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE HOLOWALK_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HOLOWALK_GIT_REVISION)
+  set(HOLOWALK_GIT_REVISION "unknown")
+endif()
+
+# Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app.
+add_subdirectory(core)
+add_subdirectory(agent)
+add_subdirectory(referee)
+add_subdirectory(params)
+add_subdirectory(league)
+add_subdirectory(reports)
+add_subdirectory(app)
+
+if(HOLOWALK_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()

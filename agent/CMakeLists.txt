@@ -1,0 +1,1 @@
+holowalk_library(agent DEPS holowalk::core)

@@ -1,0 +1,1 @@
+holowalk_library(league DEPS holowalk::params)

@@ -1,0 +1,1 @@
+holowalk_library(params DEPS holowalk::referee)

@@ -1,0 +1,1 @@
+holowalk_library(referee DEPS holowalk::agent PkgConfig::ODE)

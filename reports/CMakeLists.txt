@@ -1,0 +1,1 @@
+holowalk_library(reports DEPS holowalk::league)

@@ -1,0 +1,11 @@
+add_library(holowalk_catch_main STATIC catch_main.cpp)
+target_link_libraries(holowalk_catch_main PUBLIC Catch2::Catch2)
+target_compile_features(holowalk_catch_main PUBLIC cxx_std_20)
+
+holowalk_test(core DEPS holowalk::core)
+holowalk_test(agent DEPS holowalk::agent)
+holowalk_test(referee DEPS holowalk::referee)
+holowalk_test(params DEPS holowalk::params)
+holowalk_test(league DEPS holowalk::league)
+holowalk_test(reports DEPS holowalk::reports)
+holowalk_test(app DEPS holowalk::reports)
