@@ -34,21 +34,29 @@ function(holowalk_library name)
   add_library(holowalk::${name} ALIAS holowalk_${name})
 endfunction()
 
-# holowalk_test(FOLDER DEPS dep...): every .cpp in tests/FOLDER becomes one Catch2 executable
-# FOLDER_tests, each TEST_CASE registered with CTest.
+# holowalk_test(FOLDER DEPS dep...): every tests/FOLDER/NAME_test.cpp becomes one Catch2
+# executable FOLDER_NAME_test, each TEST_CASE registered with CTest as "FOLDER_NAME_test: case".
+# Tags starting with "." (e.g. [.slow]) hide a case from CTest; run it by hand.
 function(holowalk_test folder)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
-  if(NOT sources)
+  if(DEFINED HOLOWALK_TEST_FOLDERS AND NOT folder IN_LIST HOLOWALK_TEST_FOLDERS)
     return()
   endif()
-  add_executable(${folder}_tests ${sources})
-  target_link_libraries(${folder}_tests PRIVATE holowalk_catch_main ${ARG_DEPS})
-  holowalk_target_defaults(${folder}_tests)
-  target_compile_definitions(${folder}_tests PRIVATE
-    HOLOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HOLOWALK_BINARY="$<TARGET_FILE:holowalk>")
-  add_dependencies(${folder}_tests holowalk)
-  catch_discover_tests(${folder}_tests TEST_PREFIX "${folder}: "
-    PROPERTIES ENVIRONMENT "HOLOWALK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  foreach(source ${sources})
+    get_filename_component(stem ${source} NAME_WE)
+    set(target ${folder}_${stem})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE holowalk_catch_main ${ARG_DEPS})
+    holowalk_target_defaults(${target})
+    target_compile_definitions(${target} PRIVATE
+      HOLOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      HOLOWALK_BINARY="$<TARGET_FILE:holowalk>")
+    if(NOT folder STREQUAL "core" AND NOT folder STREQUAL "agent")
+      add_dependencies(${target} holowalk)
+    endif()
+    add_dependencies(holowalk_tests ${target})
+    catch_discover_tests(${target} TEST_PREFIX "${target}: "
+      PROPERTIES ENVIRONMENT "HOLOWALK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
 endfunction()

@@ -1,6 +1,7 @@
 add_library(holowalk_catch_main STATIC catch_main.cpp)
 target_link_libraries(holowalk_catch_main PUBLIC Catch2::Catch2)
 target_compile_features(holowalk_catch_main PUBLIC cxx_std_20)
+add_custom_target(holowalk_tests)
 
 holowalk_test(core DEPS holowalk::core)
 holowalk_test(agent DEPS holowalk::agent)
