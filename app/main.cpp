@@ -65,16 +65,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion&) {
     fmt::print("{}\n", app::VersionString());
     return 0;
-  } catch (const CLI::ExtrasError& e) {
-    const CLI::App* active = ActiveCommand(root);
-    fmt::print(stderr, "holowalk: {}{}\n", e.what(), Suggestion(root, root.remaining()));
-    fmt::print(stderr, "Run `{} --help` for the options.\n",
-               active == &root ? std::string("holowalk") : "holowalk " + active->get_name());
-    return 2;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return root.exit(e);
-    fmt::print(stderr, "holowalk: {}\n", e.what());
-    fmt::print(stderr, "Run `holowalk --help` for the options.\n");
+    const CLI::App* active = ActiveCommand(root);
+    const std::vector<std::string> extras = active->remaining();
+    const std::string where =
+        active == &root ? std::string("holowalk") : "holowalk " + active->get_name();
+    if (!extras.empty() && extras.front().rfind("-", 0) != 0) {
+      fmt::print(stderr, "holowalk: unknown {} `{}`{}\n",
+                 active->get_subcommands({}).empty() && active != &root ? "argument" : "subcommand",
+                 extras.front(), Suggestion(root, extras));
+    } else if (!extras.empty()) {
+      fmt::print(stderr, "holowalk: unknown option `{}` for `{}`{}\n", extras.front(), where,
+                 Suggestion(root, extras));
+    } else {
+      fmt::print(stderr, "holowalk: {}\n", e.what());
+    }
+    fmt::print(stderr, "Run `{} --help` for the options.\n", where);
     return 2;
   } catch (const core::Error& e) {
     fmt::print(stderr, "holowalk: {}\n", e.what());

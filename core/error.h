@@ -37,8 +37,15 @@ Error RuntimeError(fmt::format_string<Args...> format, Args&&... args) {
   return Error(ErrorKind::kRuntime, fmt::format(format, std::forward<Args>(args)...));
 }
 
-/// Exit status for an error kind: 2 for usage, 1 otherwise.
-inline int ExitStatus(ErrorKind kind) { return kind == ErrorKind::kUsage ? 2 : 1; }
+/// Exit status for an error kind: 2 for usage, 3 for a physics failure (final for its seed: a
+/// worker pool records it instead of retrying), 1 otherwise.
+inline int ExitStatus(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kUsage: return 2;
+    case ErrorKind::kPhysics: return 3;
+    default: return 1;
+  }
+}
 
 [[noreturn]] void CheckFailed(const char* file, int line, const char* condition,
                               const std::string& detail);

@@ -10,3 +10,28 @@ holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
 holowalk_test(reports DEPS holowalk::reports)
 holowalk_test(app DEPS holowalk::reports)
+
+# Test support programs (not Catch2 tests). fake_worker is a scripted worker process for the
+# worker-pool tests, which find it through HOLOWALK_FAKE_WORKER.
+if(TARGET core_worker_pool_test)
+  add_executable(holowalk_fake_worker support/fake_worker.cpp)
+  holowalk_target_defaults(holowalk_fake_worker)
+  add_dependencies(core_worker_pool_test holowalk_fake_worker)
+  target_compile_definitions(core_worker_pool_test PRIVATE
+    HOLOWALK_FAKE_WORKER="$<TARGET_FILE:holowalk_fake_worker>")
+endif()
+
+# holowalk_fake_game stands in for `holowalk game` in the league tests (scripted scores,
+# crashes, hangs, aborted games); they find it through HOLOWALK_FAKE_GAME.
+if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
+  add_executable(holowalk_fake_game support/fake_game.cpp)
+  target_link_libraries(holowalk_fake_game PRIVATE holowalk::core)
+  holowalk_target_defaults(holowalk_fake_game)
+  file(GLOB league_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/league/*_test.cpp)
+  foreach(source ${league_test_sources})
+    get_filename_component(stem ${source} NAME_WE)
+    add_dependencies(league_${stem} holowalk_fake_game)
+    target_compile_definitions(league_${stem} PRIVATE
+      HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
+  endforeach()
+endif()

@@ -26,3 +26,52 @@ TEST_CASE("no subcommand is a usage error", "[app][cli]") {
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("--help"));
 }
+
+TEST_CASE("an unknown option is a usage error with a suggestion", "[app][cli]") {
+  const auto r = RunHolowalk("speed --walk initial --trails 3");
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains("--trails") && Catch::Contains("did you mean `--trials`?"));
+}
+
+TEST_CASE("a bad flag value is a usage error naming the flag and what is accepted", "[app][cli]") {
+  SECTION("not a number") {
+    const auto r = RunHolowalk("speed --walk initial --trials many");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("--trials") && Catch::Contains("many"));
+  }
+  SECTION("a direction that is not one") {
+    const auto r = RunHolowalk("speed --walk initial --direction sideways");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("--direction `sideways`") &&
+                          Catch::Contains("forward, backward, left, right"));
+  }
+  SECTION("an unknown physics profile") {
+    const auto r = RunHolowalk("speed --walk initial --profile quick");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("quick") && Catch::Contains("faithful"));
+  }
+}
+
+TEST_CASE("a missing parameter set is a usage error naming it and what exists", "[app][cli]") {
+  SECTION("by name") {
+    const auto r = RunHolowalk("speed --walk intial --trials 1 --seconds 1");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("intial") && Catch::Contains("did you mean `initial`"));
+  }
+  SECTION("by path") {
+    const auto r = RunHolowalk("speed --walk /nonexistent/set.toml --trials 1 --seconds 1");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("/nonexistent/set.toml"));
+  }
+}
+
+TEST_CASE("speed prints the Table 2 directions with sideways as the mean of left and right",
+          "[app][speed]") {
+  const auto r = RunHolowalk("speed --walk initial --trials 1 --seconds 2 --stand-seconds 0.5");
+  REQUIRE(r.status == 0);
+  for (const char* word : {"forward", "backward", "left", "right", "sideways"}) {
+    CHECK_THAT(r.out, Catch::Contains(word));
+  }
+  CHECK_THAT(r.err, Catch::Contains("trials"));  // progress goes to stderr
+}

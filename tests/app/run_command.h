@@ -2,6 +2,7 @@
 // Runs the built holowalk executable and captures its exit status, stdout and stderr.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -26,8 +27,9 @@ inline std::string ReadWhole(const std::filesystem::path& path) {
 
 /// `args` is appended to the executable's path as shell words (quote them yourself).
 inline CommandResult RunHolowalk(const std::string& args) {
+  static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("holowalk-cli-" + std::to_string(::getpid()) + "-" + std::to_string(std::rand()));
+                   ("holowalk-cli-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
   std::filesystem::create_directories(dir);
   const std::string command = std::string("cd ") + HOLOWALK_SOURCE_DIR + " && " + HOLOWALK_BINARY +
                               " " + args + " >" + (dir / "out").string() + " 2>" +

@@ -1,0 +1,135 @@
+// `holowalk bench physics|game|learn`: timing benches that print ratios against a baseline run
+// in the same invocation (DESIGN 9). This file creates the `bench` command (registrar order 60)
+// and its `physics` sub-subcommand. `game` and `learn` are added from their owners' own files
+// with a registrar of a later order (61, 62) that finds the command on the root:
+//   auto* bench = root.get_subcommand("bench");
+//   auto* game = bench->add_subcommand("game", "...");
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "referee/physics_bench.h"
+#include "referee/physics_profile.h"
+
+namespace app {
+
+namespace {
+
+struct PhysicsBenchOptions {
+  double seconds = 5.0;
+  int repeats = 3;
+  std::vector<std::string> scenarios = {"S1W", "S18W", "PILEC"};
+  std::string profile = "both";
+  uint64_t seed = 1;
+  bool show_profile = false;
+};
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Summary {
+  double rtf = 0;
+  int standing = 0;
+  int robots = 0;
+  bool failed = false;
+  std::string failure;
+};
+
+Summary RunRepeats(referee::bench::Scenario scenario, referee::PhysicsProfileKind profile,
+                   const PhysicsBenchOptions& o) {
+  std::vector<double> rtfs;
+  Summary s;
+  for (int r = 0; r < o.repeats; ++r) {
+    const auto result = referee::bench::RunScenario(scenario, profile, o.seconds, o.seed);
+    rtfs.push_back(result.rtf());
+    s.standing = result.standing;
+    s.robots = result.robots;
+    if (result.failed) {
+      s.failed = true;
+      s.failure = result.failure;
+    }
+  }
+  s.rtf = Median(rtfs);
+  return s;
+}
+
+void RunPhysicsBench(const PhysicsBenchOptions& o) {
+  if (o.seconds <= 0) throw core::UsageError("--seconds {} must be positive", o.seconds);
+  if (o.repeats < 1) throw core::UsageError("--repeats {} must be at least 1", o.repeats);
+  if (o.profile != "both") referee::ProfileByName(o.profile);  // validates
+  std::vector<referee::bench::Scenario> scenarios;
+  for (const auto& name : o.scenarios) scenarios.push_back(referee::bench::ScenarioByName(name));
+
+  if (o.show_profile) {
+    fmt::print("# physics profiles (faithful = SimSpark 2011; fast = default)\n");
+    for (const auto& e : referee::ProfileTable()) {
+      fmt::print("{:<34} faithful: {}\n{:<34} fast:     {}\n{:<34} reason:   {}\n", e.key,
+                 e.faithful, "", e.fast, "", e.reason);
+    }
+    fmt::print("\n");
+  }
+  fmt::print("# bench physics: {} s simulated per run, median of {} runs, seed {}\n", o.seconds,
+             o.repeats, o.seed);
+  fmt::print("# RTF = simulated s / wall s; standing = torso upright (z axis > 0.8) at 0.30-0.45 m\n");
+  fmt::print("{:<7} {:>14} {:>14} {:>10} {:>18} {:>18}\n", "scenario", "faithful RTF",
+             "fast RTF", "fast/faith", "faithful standing", "fast standing");
+  for (const auto scenario : scenarios) {
+    Summary faithful, fast;
+    const bool run_faithful = o.profile != "fast", run_fast = o.profile != "faithful";
+    if (run_faithful) faithful = RunRepeats(scenario, referee::PhysicsProfileKind::kFaithful, o);
+    if (run_fast) fast = RunRepeats(scenario, referee::PhysicsProfileKind::kFast, o);
+    auto rtf = [](bool ran, const Summary& s) {
+      return ran ? fmt::format("{:.2f}", s.rtf) : std::string("-");
+    };
+    auto standing = [](bool ran, const Summary& s) {
+      return ran ? fmt::format("{}/{}{}", s.standing, s.robots, s.failed ? " FAILED" : "")
+                 : std::string("-");
+    };
+    const std::string ratio = run_faithful && run_fast && faithful.rtf > 0
+                                  ? fmt::format("{:.2f}x", fast.rtf / faithful.rtf)
+                                  : std::string("-");
+    fmt::print("{:<8} {:>14} {:>14} {:>10} {:>18} {:>18}\n",
+               referee::bench::ScenarioName(scenario), rtf(run_faithful, faithful),
+               rtf(run_fast, fast), ratio, standing(run_faithful, faithful),
+               standing(run_fast, fast));
+    for (const Summary* s : {&faithful, &fast}) {
+      if (s->failed) fmt::print(stderr, "  {}\n", s->failure);
+    }
+    std::fflush(stdout);
+  }
+}
+
+void AddBench(CLI::App& root) {
+  auto* bench = root.add_subcommand("bench", "Timing benches (physics; game and learn to come)");
+  bench->require_subcommand(1);
+
+  static PhysicsBenchOptions options;
+  auto* physics = bench->add_subcommand(
+      "physics", "Real-time factor of the physics profiles on S1W, S18W and PILEC, fast vs "
+                 "faithful in the same run");
+  physics->add_option("--seconds", options.seconds, "Simulated seconds per run")->capture_default_str();
+  physics->add_option("--repeats", options.repeats, "Runs per scenario and profile (median)")
+      ->capture_default_str();
+  physics->add_option("--scenario", options.scenarios, "Scenarios: S1W, S18W, PILEC")
+      ->capture_default_str();
+  physics->add_option("--profile", options.profile, "both, fast or faithful")->capture_default_str();
+  physics->add_option("--seed", options.seed, "Run seed")->capture_default_str();
+  physics->add_flag("--show-profile", options.show_profile,
+                    "Print the pinned profile values and their reasons first");
+  physics->callback([] { RunPhysicsBench(options); });
+}
+
+}  // namespace
+
+static CommandRegistrar registrar(/*order=*/60, AddBench);
+
+}  // namespace app

@@ -1,0 +1,257 @@
+// holowalk speed: directional walking speeds (DESIGN 6.2, 9; the paper's Table 2).
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/random.h"
+#include "core/stats.h"
+#include "params/parameter_set.h"
+#include "referee/speed_run.h"
+
+namespace app {
+namespace {
+
+struct SpeedOptions {
+  std::string walk;
+  std::vector<std::string> directions;
+  std::string direction_range;
+  bool turn = false;
+  double seconds = 10.0;
+  double stand_seconds = 1.0;
+  int trials = 20;
+  uint64_t seed = 1;
+  std::string profile = "fast";
+  bool json = false;
+};
+
+// A direction word or number of degrees.
+double ParseDirection(const std::string& text) {
+  static const std::map<std::string, double> kWords = {
+      {"forward", 0.0}, {"left", 90.0}, {"backward", 180.0}, {"right", -90.0}};
+  if (const auto it = kWords.find(text); it != kWords.end()) return it->second;
+  try {
+    size_t used = 0;
+    const double deg = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(deg)) return deg;
+  } catch (const std::exception&) {
+  }
+  throw core::UsageError(
+      "--direction `{}` is not a direction; accepted: forward, backward, left, right or degrees "
+      "(0 forward, 90 left, 180 backward, -90 right)",
+      text);
+}
+
+std::vector<double> ParseRange(const std::string& text) {
+  double a = 0, b = 0, step = 0;
+  char c1 = 0, c2 = 0;
+  int consumed = 0;
+  if (std::sscanf(text.c_str(), "%lf%c%lf%c%lf%n", &a, &c1, &b, &c2, &step, &consumed) != 5 ||
+      c1 != ':' || c2 != ':' || consumed != static_cast<int>(text.size()) || !(step > 0) ||
+      b < a) {
+    throw core::UsageError(
+        "--directions `{}` is not a range; accepted: A:B:STEP in degrees with A <= B and STEP > 0 "
+        "(e.g. 0:180:30)",
+        text);
+  }
+  std::vector<double> out;
+  for (double d = a; d <= b + 1e-9; d += step) out.push_back(d);
+  return out;
+}
+
+std::string DirectionLabel(double deg, bool turn) {
+  if (turn) return "turn";
+  if (deg == 0.0) return "forward";
+  if (deg == 90.0) return "left";
+  if (deg == 180.0 || deg == -180.0) return "backward";
+  if (deg == -90.0) return "right";
+  return fmt::format("{:g} deg", deg);
+}
+
+struct DirectionSummary {
+  std::string label;
+  double direction_deg = 0;
+  std::vector<referee::SpeedTrialResult> trials;
+};
+
+std::string Cell(double value, int precision) {
+  return std::isfinite(value) ? fmt::format("{:.{}f}", value, precision) : std::string("n/a");
+}
+
+void RunSpeed(const SpeedOptions& o) {
+  if (o.trials < 1) throw core::UsageError("--trials {} must be at least 1", o.trials);
+  if (!(o.seconds > 0)) throw core::UsageError("--seconds {} must be positive", o.seconds);
+  if (!(o.stand_seconds >= 0))
+    throw core::UsageError("--stand-seconds {} must not be negative", o.stand_seconds);
+  const auto profile = referee::ProfileByName(o.profile);
+  const auto set = params::LoadParameterSet(o.walk);
+
+  std::vector<double> directions;
+  if (o.turn) {
+    if (!o.directions.empty() || !o.direction_range.empty())
+      throw core::UsageError("--turn turns in place; it takes no --direction or --directions");
+    directions = {0.0};
+  } else {
+    for (const auto& d : o.directions) directions.push_back(ParseDirection(d));
+    if (!o.direction_range.empty())
+      for (double d : ParseRange(o.direction_range)) directions.push_back(d);
+    if (directions.empty()) directions = {0.0, 180.0, 90.0, -90.0};  // Table 2's directions
+  }
+
+  fmt::print(stderr, "speed: `{}` ({}), {} profile, {} trial{} x {:g} s per direction, seed {}\n",
+             set.meta.name, set.content_hash, referee::ProfileName(profile), o.trials,
+             o.trials == 1 ? "" : "s", o.seconds, o.seed);
+  core::ProgressConfig progress_config;
+  progress_config.unit = "trials";
+  core::ProgressPrinter progress(
+      std::cerr,
+      core::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
+                     core::ProgressPrinter::SteadyClock()(), progress_config),
+      core::ProgressPrinter::SteadyClock(), 5.0);
+
+  std::vector<DirectionSummary> summaries;
+  for (size_t di = 0; di < directions.size(); ++di) {
+    DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}};
+    for (int t = 0; t < o.trials; ++t) {
+      referee::SpeedTrialConfig config;
+      config.profile = profile;
+      // Trial t of every direction shares its seed, so directions see the same start poses.
+      config.seed = core::DeriveSeed(o.seed, static_cast<uint64_t>(t));
+      config.direction_deg = directions[di];
+      config.turn = o.turn;
+      config.walk_s = o.seconds;
+      config.stand_s = o.stand_seconds;
+      summary.trials.push_back(referee::RunSpeedTrial(config, set.walk));
+      progress.Add();
+    }
+    summaries.push_back(std::move(summary));
+  }
+
+  auto speeds = [&](const DirectionSummary& s) {
+    std::vector<double> v;
+    for (const auto& t : s.trials) v.push_back(o.turn ? t.turn_rate_deg_s : t.speed_m_s);
+    return v;
+  };
+  auto drifts = [](const DirectionSummary& s) {
+    std::vector<double> v;
+    for (const auto& t : s.trials) v.push_back(t.drift_m);
+    return v;
+  };
+  auto falls = [](const DirectionSummary& s) {
+    int n = 0;
+    for (const auto& t : s.trials) n += t.fell() ? 1 : 0;
+    return n;
+  };
+  auto failures = [](const DirectionSummary& s) {
+    int n = 0;
+    for (const auto& t : s.trials) n += t.physics_failure ? 1 : 0;
+    return n;
+  };
+
+  // Sideways = the mean of left and right (per trial), when both were run.
+  std::optional<DirectionSummary> sideways;
+  const DirectionSummary* left = nullptr;
+  const DirectionSummary* right = nullptr;
+  for (const auto& s : summaries) {
+    if (!o.turn && s.direction_deg == 90.0) left = &s;
+    if (!o.turn && s.direction_deg == -90.0) right = &s;
+  }
+
+  if (o.json) {
+    for (const auto& s : summaries) {
+      const auto sp = core::Summarize(speeds(s));
+      nlohmann::json j;
+      j["walk"] = set.meta.name;
+      j["walk_hash"] = set.content_hash;
+      j["profile"] = std::string(referee::ProfileName(profile));
+      j["seed"] = o.seed;
+      j["build"] = VersionString();
+      j["direction"] = s.label;
+      j["direction_deg"] = s.direction_deg;
+      j["seconds"] = o.seconds;
+      j["trials"] = s.trials.size();
+      j[o.turn ? "mean_turn_rate_deg_s" : "mean_speed_m_s"] = sp.mean;
+      j["se"] = std::isfinite(sp.se) ? nlohmann::json(sp.se) : nlohmann::json(nullptr);
+      j["mean_drift_m"] = core::Mean(drifts(s));
+      j["falls"] = falls(s);
+      j["physics_failures"] = failures(s);
+      nlohmann::json per_trial = nlohmann::json::array();
+      for (const auto& t : s.trials) {
+        per_trial.push_back({{"seed", t.seed},
+                             {"distance_m", t.distance_m},
+                             {"drift_m", t.drift_m},
+                             {"turned_deg", t.turned_deg},
+                             {"falls", t.falls},
+                             {"time_fallen_s", t.time_fallen_s},
+                             {"physics_failure", t.physics_failure}});
+      }
+      j["per_trial"] = per_trial;
+      fmt::print("{}\n", j.dump());
+    }
+    return;
+  }
+
+  const char* unit = o.turn ? "deg/s" : "m/s";
+  fmt::print("{:<12} {:>10} {:>8} {:>9} {:>7}\n", "direction", unit, "se", "drift m", "falls");
+  auto row = [&](const std::string& label, const std::vector<double>& v,
+                 const std::vector<double>& drift, int fell, size_t n) {
+    const auto sp = core::Summarize(v);
+    fmt::print("{:<12} {:>10} {:>8} {:>9} {:>7}\n", label, Cell(sp.mean, 3), Cell(sp.se, 3),
+               Cell(core::Mean(drift), 3), fmt::format("{}/{}", fell, n));
+  };
+  for (const auto& s : summaries) row(s.label, speeds(s), drifts(s), falls(s), s.trials.size());
+  if (left && right) {
+    std::vector<double> mean_lr, drift_lr;
+    const auto l = speeds(*left), r = speeds(*right);
+    const auto dl = drifts(*left), dr = drifts(*right);
+    mean_lr = core::PairMeans(l, r);
+    drift_lr = core::PairMeans(dl, dr);
+    row("sideways", mean_lr, drift_lr, falls(*left) + falls(*right),
+        left->trials.size() + right->trials.size());
+  }
+  int total_failures = 0;
+  for (const auto& s : summaries) total_failures += failures(s);
+  fmt::print("walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trials per direction, "
+             "seed {}{}\n",
+             set.meta.name, set.content_hash, referee::ProfileName(profile), o.seconds, o.trials,
+             o.seed,
+             total_failures ? fmt::format(", {} trials ended by a physics failure", total_failures)
+                            : std::string());
+}
+
+void AddSpeed(CLI::App& root) {
+  auto options = std::make_shared<SpeedOptions>();
+  auto* cmd = root.add_subcommand(
+      "speed", "Directional walking speeds: distance walked in N s from a complete stop (Table 2)");
+  cmd->add_option("--walk", options->walk, "Parameter set name (params/sets) or file")->required();
+  cmd->add_option("--direction", options->directions,
+                  "forward|backward|left|right|DEG (repeatable; default: the four of Table 2)");
+  cmd->add_option("--directions", options->direction_range,
+                  "A:B:STEP in degrees, for a polar view of holonomy");
+  cmd->add_flag("--turn", options->turn, "Turn in place at full turn instead of walking");
+  cmd->add_option("--seconds", options->seconds, "Walking time per trial [s]")->capture_default_str();
+  cmd->add_option("--stand-seconds", options->stand_seconds, "Standing before the walk [s]")
+      ->capture_default_str();
+  cmd->add_option("--trials", options->trials, "Trials per direction")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the start-pose jitter and all other draws")
+      ->capture_default_str();
+  cmd->add_option("--profile", options->profile, "Physics profile: fast|faithful")
+      ->capture_default_str();
+  cmd->add_flag("--json", options->json, "One JSON line per direction instead of the table");
+  cmd->callback([options] { RunSpeed(*options); });
+}
+
+CommandRegistrar registrar(20, AddSpeed);
+
+}  // namespace
+}  // namespace app

@@ -1,0 +1,128 @@
+#include "referee/speed_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "agent/walk/trajectories.h"
+#include "agent/walker.h"
+#include "core/error.h"
+#include "core/random.h"
+#include "referee/simulation.h"
+
+namespace referee {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// Heading of the robot (direction its torso faces, field frame, rad): the torso's local +y.
+double Heading(const RobotReadings& r) {
+  const Eigen::Vector3d forward = r.torso_pose.linear() * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x());
+}
+
+double WrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+bool IsFallen(double torso_height_m, double uprightness) {
+  return torso_height_m < kFallenTorsoHeightM || uprightness < kFallenUprightness;
+}
+
+SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
+                               const agent::walk::WalkParams& walk) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  SpeedTrialResult result;
+  result.seed = config.seed;
+  result.direction_deg = config.direction_deg;
+
+  SimulationConfig sim_config;
+  sim_config.field = config.field;
+  sim_config.profile = config.profile;
+  sim_config.seed = config.seed;
+  sim_config.protocol = SimulationProtocol::kSingleRobot;
+  sim_config.ball_on_field = false;
+  sim_config.initial_status.play_mode = agent::PlayMode::kPlayOn;
+  Simulation sim(sim_config);
+
+  // Start pose: the field centre facing +x, jittered (DESIGN 6.1), from its own stream.
+  core::Rng jitter(core::DeriveSeed(config.seed, "speed/start-jitter"));
+  RobotPose pose;
+  pose.torso_position_m.x() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
+  pose.torso_position_m.y() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
+  pose.heading_rad =
+      jitter.Uniform(-config.jitter_heading_deg, config.jitter_heading_deg) * kDegToRad;
+
+  agent::WalkerConfig walker_config;
+  walker_config.walk = walk;
+  auto walker_owned = std::make_unique<agent::Walker>(walker_config);
+  agent::Walker* walker = walker_owned.get();
+  const RobotId robot =
+      sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(walker_owned));
+  // No ball on the field: park it far outside play, at rest.
+  sim.mutable_world().SetBall(
+      Eigen::Vector3d(-config.field.half_length_m() - 4.0, config.field.half_width_m() + 4.0,
+                      config.field.ball_radius_m),
+      Eigen::Vector3d::Zero());
+
+  const auto stand_cycles = static_cast<int64_t>(std::llround(config.stand_s / World::kStepS));
+  const auto walk_cycles = static_cast<int64_t>(std::llround(config.walk_s / World::kStepS));
+  bool was_fallen = false;
+  auto track_falls = [&] {
+    const auto& r = sim.world().Readings(robot);
+    const bool fallen = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
+    if (fallen && !was_fallen) ++result.falls;
+    if (fallen) result.time_fallen_s += World::kStepS;
+    was_fallen = fallen;
+  };
+
+  try {
+    walker->Stand();
+    for (int64_t i = 0; i < stand_cycles; ++i) {
+      sim.Cycle();
+      track_falls();
+    }
+    const auto& start = sim.world().Readings(robot);
+    const Eigen::Vector3d start_position = start.torso_pose.translation();
+    const double start_heading = Heading(start);
+
+    agent::WalkCommand command;
+    if (config.turn) {
+      command.turn_deg = walk.max_step_turn_rad / kDegToRad;
+    } else {
+      const auto step = agent::walk::DirectionalStep(walk, config.direction_deg);
+      command.forward_mm = step.x_mm;
+      command.left_mm = step.y_mm;
+    }
+    walker->SetCommand(command);
+
+    double previous_heading = start_heading;
+    for (int64_t i = 0; i < walk_cycles; ++i) {
+      sim.Cycle();
+      track_falls();
+      const double heading = Heading(sim.world().Readings(robot));
+      result.turned_deg += WrapPi(heading - previous_heading) / kDegToRad;
+      previous_heading = heading;
+    }
+    const Eigen::Vector3d moved = sim.world().Readings(robot).torso_pose.translation() - start_position;
+    const double d = start_heading + config.direction_deg * kDegToRad;
+    const Eigen::Vector2d along(std::cos(d), std::sin(d));
+    const Eigen::Vector2d across(-std::sin(d), std::cos(d));
+    result.distance_m = along.dot(moved.head<2>());
+    result.drift_m = across.dot(moved.head<2>());
+  } catch (const core::Error& e) {
+    if (e.kind() != core::ErrorKind::kPhysics) throw;
+    result.physics_failure = true;
+    result.error = e.what();
+  }
+  result.simulated_s = sim.world().time_s();
+  result.speed_m_s = result.distance_m / config.walk_s;
+  result.turn_rate_deg_s = result.turned_deg / config.walk_s;
+  result.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace referee
