@@ -22,16 +22,16 @@ JointArray<double> ToRad(const JointArray<double>& deg) {
 constexpr SymmetricPose kCrouch{-80, 15, 70, 15, 0, 0, 30, -60, 30, 0};
 
 GetupMotion MakeFront() {
+  // Found by a keyframe search in holowalk's world (fast profile; robot pushed onto its
+  // front from standing, 4 keyframes of (shoulder pitch, shoulder out, hip yaw-pitch, hip
+  // out, hip pitch, knee, foot pitch), scored on torso height and uprightness 1 s after the
+  // motion): a quick whip of arms and legs with the hips wide open that swings the torso up
+  // over the feet. Values rounded to 0.01 deg.
   GetupMotion m{"front", {}};
-  // Face down: arms pointing into the ground (pitch 0) lift the chest.
-  m.frames.push_back({0.30, PoseDeg({0, 10, 0, 0, 0, 0, 0, 0, 0, 0})});
-  // Tuck the legs under the body (kneeling on hands and knees).
-  m.frames.push_back({0.40, PoseDeg({0, 10, 0, 0, 0, 0, 100, -130, 40, 0})});
-  // Push back with the arms so the weight moves over the feet.
-  m.frames.push_back({0.40, PoseDeg({-60, 10, 0, 0, 0, 0, 100, -130, 60, 0})});
-  // Squat with the arms forward for balance.
-  m.frames.push_back({0.50, PoseDeg({30, 10, 0, 0, 0, 0, 80, -130, 60, 0})});
-  // Rise to the crouch.
+  m.frames.push_back({0.10, PoseDeg({40.09, 90.00, 0, 0, -64.64, -22.34, 97.60, -117.18, 32.83, 0})});
+  m.frames.push_back({0.10, PoseDeg({-21.61, 17.81, 0, 0, -42.71, 25.75, 75.59, -104.00, 45.10, 0})});
+  m.frames.push_back({0.10, PoseDeg({-54.79, 89.20, 0, 0, -79.75, 41.75, 23.21, -54.70, -7.12, 0})});
+  m.frames.push_back({0.10, PoseDeg({2.16, 33.04, 0, 0, -84.21, 31.25, 100.00, -64.50, -40.76, 0})});
   m.frames.push_back({0.60, PoseDeg(kCrouch)});
   return m;
 }
@@ -88,8 +88,8 @@ const GetupMotion& BackGetup() {
   return m;
 }
 
-const GetupMotion& ArmsOut() {
-  static const GetupMotion m{"arms-out", {{0.20, PoseDeg({-90, 90, 0, 0, 0, 0, 0, 0, 0, 0})}}};
+const GetupMotion& FallenHold() {
+  static const GetupMotion m{"fallen-hold", {{0.20, PoseDeg(kCrouch)}}};
   return m;
 }
 

@@ -6,8 +6,11 @@
 // their shape follows the usual one for the 3D-league Nao (front: push the chest up with the
 // arms, tuck the legs under, push back over the feet, squat, stand; back: prop up on the arms
 // behind the back, tuck the legs, bring the weight forward over the feet, squat, stand).
-// NOTE: not yet tuned against the physics (the world is another engineer's); a world test
-// must confirm that they get the robot up and tune the angles and durations.
+// Status against holowalk's world (fast profile, robot pushed over with 40 N for 0.3 s):
+// the front get-up (found by a keyframe search) brings the torso upright (0.35 m, up axis
+// 0.98) but the robot then topples backward about 1 s later while holding the crouch; the back
+// get-up is a hand-made sequence that does not get the robot up yet. Both need a world test
+// and tuning (a search over the keyframes, several fall states, both profiles).
 
 #include <span>
 #include <string_view>
@@ -39,8 +42,10 @@ JointArray<double> PoseDeg(const SymmetricPose& pose);
 /// For a robot lying face down / face up.
 const GetupMotion& FrontGetup();
 const GetupMotion& BackGetup();
-/// Arms out sideways before classifying a fall (the released first get-up state, 0.2 s).
-const GetupMotion& ArmsOut();
+/// What a fallen robot does before its get-up: 0.2 s to the crouch, held while the fall is
+/// classified (the release spreads the arms here; holowalk holds the crouch, the pose its
+/// front get-up was searched from).
+const GetupMotion& FallenHold();
 
 struct PlayerState {
   int frame = 0;                    ///< keyframe being played

@@ -11,9 +11,10 @@ namespace agent {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kArmsOutS = 0.2;      // released get-up state 1
+constexpr double kArmsOutS = 0.2;      // released get-up state 1 (arms out; here the crouch)
 constexpr double kSettleS = 0.5;       // released initial wait before re-classifying
-constexpr double kMaxStillWaitS = 1.0;  // released final state: at most 1 s for the gyro
+constexpr double kMinSettleS = 0.6;     // hold the end pose at least this long
+constexpr double kMaxStillWaitS = 2.0;  // then wait for the gyro (released: at most 1 s)
 constexpr double kTurnGainPerPhase = 0.5;  // fraction of the heading error asked per phase
 
 bool IsZero(const walk::StepSize& s) { return s.x_mm == 0 && s.y_mm == 0 && s.turn_rad == 0; }
@@ -106,7 +107,7 @@ Action Walker::Think(const Percept& percept) {
   if (config_.get_up && upright_mode && fall_.state != FallState::kUpright) {
     ++status_.falls;
     enter(WalkerMode::kFallen);
-    motion_ = &ArmsOut();
+    motion_ = &FallenHold();
     player_ = StartMotion(sensed);
   }
 
@@ -161,12 +162,16 @@ Action Walker::Think(const Percept& percept) {
       const PlayerOutput out = AdvanceMotion(*motion_, player_, dt);
       player_ = out.next;
       targets = out.target_rad;
-      if (player_.done) enter(WalkerMode::kSettling);
+      if (player_.done) {
+        enter(WalkerMode::kSettling);
+        still_s_ = 0;
+      }
       break;
     }
     case WalkerMode::kSettling: {
       targets = AdvanceMotion(*motion_, player_, dt).target_rad;
-      if (IsStill(config_.fall, percept) || mode_time_s_ >= kMaxStillWaitS) {
+      still_s_ = IsStill(config_.fall, percept) ? still_s_ + dt : 0.0;
+      if ((mode_time_s_ >= kMinSettleS && still_s_ >= 0.2) || mode_time_s_ >= kMaxStillWaitS) {
         walk_ = walk::InitialWalkState();
         enter(WalkerMode::kStanding);
       }

@@ -9,8 +9,9 @@
 //
 // States: standing -> walking on a nonzero command; walking -> standing after the command
 // has been zero for 0.5 s (the released cool-down); any -> fallen when the accelerometer
-// says so, then arms out (0.2 s), a 0.5 s settle, the front or back get-up (side falls use
-// the back one, as released), a wait for the gyro to settle (at most 1 s), then standing.
+// says so, then the crouch (0.2 s) held 0.5 s, the front or back get-up (side falls use
+// the back one, as released), holding the end pose at least 0.6 s and until the gyro has been
+// quiet for 0.2 s (at most 2 s), then standing.
 
 #include <optional>
 #include <string_view>
@@ -106,6 +107,7 @@ class Walker : public Agent {
   const GetupMotion* motion_ = nullptr;
   double mode_time_s_ = 0;
   double zero_command_s_ = 0;
+  double still_s_ = 0;
   WalkerStatus status_;
 };
 

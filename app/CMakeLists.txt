@@ -1,6 +1,6 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(holowalk ${app_sources})
+# The version and git revision live in one generated file, so a new revision recompiles only it.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+add_executable(holowalk ${app_sources} ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_link_libraries(holowalk PRIVATE holowalk::reports CLI11::CLI11)
-target_compile_definitions(holowalk PRIVATE
-  HOLOWALK_VERSION="${PROJECT_VERSION}" HOLOWALK_GIT_REVISION="${HOLOWALK_GIT_REVISION}")
 holowalk_target_defaults(holowalk)

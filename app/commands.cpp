@@ -15,8 +15,6 @@ std::vector<std::pair<int, AddCommand>>& Registry() {
 
 CommandRegistrar::CommandRegistrar(int order, AddCommand add) { Registry().emplace_back(order, add); }
 
-const char* VersionString() { return "holowalk " HOLOWALK_VERSION " (git " HOLOWALK_GIT_REVISION ")"; }
-
 void RegisterCommands(CLI::App& root) {
   auto commands = Registry();
   std::stable_sort(commands.begin(), commands.end(),

@@ -12,9 +12,8 @@
 // be fitted against the world's ball-roll measurement; the released UT filter uses a decay
 // factor of 0.95 (utaustinvilla-walk.md 6).
 
-#include <limits>
-
 #include <Eigen/Core>
+#include <limits>
 
 namespace agent::world_model {
 
@@ -38,7 +37,7 @@ struct BallState {
   double cov_pv = 0.0;
   double var_v = 1.0;
   double last_seen_s = -std::numeric_limits<double>::infinity();  ///< time of the last sighting
-  int sightings = 0;  ///< since the last (re)start
+  int sightings = 0;                                              ///< since the last (re)start
 };
 
 /// The filter advanced by dt (no sighting).

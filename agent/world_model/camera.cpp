@@ -1,11 +1,10 @@
 #include "agent/world_model/camera.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 #include "agent/kinematics/body_model.h"
 #include "agent/nao_model.h"
@@ -40,7 +39,8 @@ CameraPose CameraInLevel(const CameraPose& in_torso, const Eigen::Matrix3d& tors
 Eigen::Vector3d PolarToCamera(const Polar& polar) {
   const double theta = polar.horizontal_deg * kDegToRad, phi = polar.vertical_deg * kDegToRad;
   const double c = std::cos(phi);
-  return polar.distance_m * Eigen::Vector3d(c * std::cos(theta), c * std::sin(theta), std::sin(phi));
+  return polar.distance_m *
+         Eigen::Vector3d(c * std::cos(theta), c * std::sin(theta), std::sin(phi));
 }
 
 Eigen::Vector3d ObservationVector(const CameraPose& camera, const Polar& polar) {

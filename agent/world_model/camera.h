@@ -52,9 +52,9 @@ double TorsoHeightM(const JointArray<double>& joint_deg, const Eigen::Matrix3d& 
 
 /// What the body says about itself this cycle (state: the IMU filter carries over).
 struct BodyEstimate {
-  walk::ImuEstimate imu;                                   ///< torso tilt and roll
+  walk::ImuEstimate imu;                                         ///< torso tilt and roll
   Eigen::Matrix3d torso_rotation = Eigen::Matrix3d::Identity();  ///< torso to level frame
-  CameraPose camera;                                       ///< camera in the level frame
+  CameraPose camera;                                             ///< camera in the level frame
   double torso_height_m = 0.35;  ///< torso centre above the ground (legs' kinematics)
   double camera_height_m = 0.5;  ///< camera above the ground
 };

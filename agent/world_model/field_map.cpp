@@ -24,7 +24,7 @@ std::array<Eigen::Vector3d, kNumLandmarks> FieldLandmarks(const FieldDims& d) {
   const double x = d.length_m / 2, y = d.width_m / 2, g = d.goal_width_m / 2, z = d.goal_height_m;
   // F1L, F2L, F1R, F2R, G1L, G2L, G1R, G2R
   return {Eigen::Vector3d(-x, y, 0), Eigen::Vector3d(-x, -y, 0), Eigen::Vector3d(x, y, 0),
-          Eigen::Vector3d(x, -y, 0), Eigen::Vector3d(-x, g, z), Eigen::Vector3d(-x, -g, z),
+          Eigen::Vector3d(x, -y, 0), Eigen::Vector3d(-x, g, z),  Eigen::Vector3d(-x, -g, z),
           Eigen::Vector3d(x, g, z),  Eigen::Vector3d(x, -g, z)};
 }
 
@@ -76,6 +76,7 @@ std::shared_ptr<const FieldMap> BuildFieldMap(const FieldDims& dims, double cell
   map->dims = dims;
   map->lines = FieldLines(dims);
   map->cell_m = cell_m;
+  map->inv_cell_m = 1.0 / cell_m;
   const double hx = dims.length_m / 2 + margin_m, hy = dims.width_m / 2 + margin_m;
   map->grid_origin_m = Eigen::Vector2d(-hx, -hy);
   map->nx = static_cast<int>(std::ceil(2 * hx / cell_m)) + 1;

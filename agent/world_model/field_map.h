@@ -14,13 +14,12 @@
 // the field frame for the left team, rotated by 180 deg (x, y -> -x, -y) for the right team, so
 // that in both the own goal is at -x (the frame of `beam`).
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "agent/percept.h"
 
@@ -75,10 +74,11 @@ struct FieldMap {
   FieldDims dims;
   std::vector<Segment2> lines;
   double cell_m = 0.1;
+  double inv_cell_m = 10.0;                                 ///< 1 / cell_m
   Eigen::Vector2d grid_origin_m = Eigen::Vector2d::Zero();  ///< corner (0, 0) of the grid
-  int nx = 0;  ///< grid corners along x
-  int ny = 0;  ///< grid corners along y
-  std::vector<float> line_distance_m;  ///< nx * ny, x fastest
+  int nx = 0;                                               ///< grid corners along x
+  int ny = 0;                                               ///< grid corners along y
+  std::vector<float> line_distance_m;                       ///< nx * ny, x fastest
 
   /// Distance (m) from p (field or team frame) to the nearest line, interpolated. Inline: the
   /// localiser calls it for every particle and line point.
@@ -86,8 +86,8 @@ struct FieldMap {
 };
 
 inline double FieldMap::LineDistance(const Eigen::Vector2d& p) const {
-  const double gx = (p.x() - grid_origin_m.x()) / cell_m;
-  const double gy = (p.y() - grid_origin_m.y()) / cell_m;
+  const double gx = (p.x() - grid_origin_m.x()) * inv_cell_m;
+  const double gy = (p.y() - grid_origin_m.y()) * inv_cell_m;
   const double max_x = nx - 1, max_y = ny - 1;
   double outside = 0;
   double cx = gx, cy = gy;
@@ -101,11 +101,9 @@ inline double FieldMap::LineDistance(const Eigen::Vector2d& p) const {
   const double fx = cx - ix, fy = cy - iy;
   const float* row = line_distance_m.data() + static_cast<size_t>(iy) * nx + ix;
   const double d00 = row[0], d10 = row[1], d01 = row[nx], d11 = row[nx + 1];
-  const double inside =
-      (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy;
+  const double inside = (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy;
   return inside + outside;
 }
-
 
 /// Builds a map (cell 0.1 m, margin 2 m: about 5 ms and 150 kB for the 2011 field).
 std::shared_ptr<const FieldMap> BuildFieldMap(const FieldDims& dims, double cell_m = 0.1,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/error.h"
@@ -20,6 +21,13 @@ struct PreparedLandmark {
 struct PreparedLinePoint {
   double qx, qy, inv_var;
 };
+
+/// A cheap near-normal draw (Irwin-Hall: four uniforms, mean 0, sigma 1, bounded at +-3.46):
+/// good enough for motion noise and roughening, and a quarter the cost of a polar-method draw.
+double NearNormal(core::Rng& rng) {
+  return (rng.Uniform01() + rng.Uniform01() + rng.Uniform01() + rng.Uniform01() - 2.0) *
+         1.7320508075688772;
+}
 
 }  // namespace
 
@@ -68,7 +76,8 @@ Observations MakeObservations(const LocalizerParams& params, const Vision& visio
   for (const SeenLine& line : vision.lines) {
     const Eigen::Vector2d a = ObservationVector(camera, line.begin).head<2>();
     const Eigen::Vector2d b = ObservationVector(camera, line.end).head<2>();
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.line_point_spacing_m)));
+    const int n =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / params.line_point_spacing_m)));
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
       if (p.norm() <= params.max_line_point_distance_m) points.push_back(p);
@@ -163,16 +172,17 @@ void Localizer::ApplyMotion() {
   auto sq = [](double v) { return v * v; };
   const double sigma_xy = std::sqrt(sq(params_.odometry_translation_noise * moved) +
                                     k * sq(params_.drift_m_per_cycle) + sq(params_.roughen_m));
-  const double sigma_turn = std::sqrt(sq(params_.odometry_rotation_noise * m.turn_rad) +
-                                      sq(params_.odometry_turn_per_metre_rad * moved) +
-                                      k * sq(params_.drift_rad_per_cycle) + sq(params_.roughen_rad));
+  const double sigma_turn =
+      std::sqrt(sq(params_.odometry_rotation_noise * m.turn_rad) +
+                sq(params_.odometry_turn_per_metre_rad * moved) +
+                k * sq(params_.drift_rad_per_cycle) + sq(params_.roughen_rad));
   cos_.resize(particles_.size());
   sin_.resize(particles_.size());
   for (size_t i = 0; i < particles_.size(); ++i) {
     Particle& p = particles_[i];
-    const double f = m.forward_m + rng_.Normal(0, sigma_xy);
-    const double l = m.left_m + rng_.Normal(0, sigma_xy);
-    const double turn = m.turn_rad + rng_.Normal(0, sigma_turn);
+    const double f = m.forward_m + sigma_xy * NearNormal(rng_);
+    const double l = m.left_m + sigma_xy * NearNormal(rng_);
+    const double turn = m.turn_rad + sigma_turn * NearNormal(rng_);
     const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
     p.x_m += c * f - s * l;
     p.y_m += s * f + c * l;
@@ -210,8 +220,10 @@ void Localizer::Observe(const Observations& obs) {
   lms.reserve(obs.landmarks.size());
   for (const LandmarkObservation& o : obs.landmarks) {
     const double d = o.relative_m.norm();
-    const double sr = params_.landmark_distance_sigma_m + params_.landmark_distance_sigma_fraction * d;
-    const double st = params_.landmark_bearing_sigma_rad * d + 0.5 * params_.landmark_distance_sigma_m;
+    const double sr =
+        params_.landmark_distance_sigma_m + params_.landmark_distance_sigma_fraction * d;
+    const double st =
+        params_.landmark_bearing_sigma_rad * d + 0.5 * params_.landmark_distance_sigma_m;
     const Eigen::Vector3d& l = landmarks_[static_cast<size_t>(o.landmark)];
     lms.push_back({l.x(), l.y(), o.relative_m.x(), o.relative_m.y(), o.relative_m.x() / d,
                    o.relative_m.y() / d, 1 / (sr * sr), 1 / (st * st)});
@@ -227,7 +239,6 @@ void Localizer::Observe(const Observations& obs) {
   // Measurement update (log-likelihoods).
   log_likelihood_.resize(n);
   double max_ll = -std::numeric_limits<double>::infinity();
-  int best = 0;
   for (size_t i = 0; i < n; ++i) {
     const Particle& p = particles_[i];
     const double c = cos_[i], s = sin_[i];
@@ -240,21 +251,19 @@ void Localizer::Observe(const Observations& obs) {
       ll -= 0.5 * std::min(er * er * o.inv_var_r + et * et * o.inv_var_t, cap);
     }
     for (const PreparedLinePoint& o : lps) {
-      const double d =
-          map_->LineDistance(Eigen::Vector2d(p.x_m + c * o.qx - s * o.qy, p.y_m + s * o.qx + c * o.qy));
+      const double d = map_->LineDistance(
+          Eigen::Vector2d(p.x_m + c * o.qx - s * o.qy, p.y_m + s * o.qx + c * o.qy));
       ll -= 0.5 * std::min(d * d * o.inv_var, cap);
     }
     log_likelihood_[i] = ll;
-    if (ll > max_ll) {
-      max_ll = ll;
-      best = static_cast<int>(i);
-    }
+    max_ll = std::max(max_ll, ll);
   }
 
   // Recovery statistics: the prior-weighted per-observation likelihood.
   const double inv_obs = 1.0 / static_cast<double>(n_obs);
   double w_avg = 0;
-  for (size_t i = 0; i < n; ++i) w_avg += particles_[i].weight * std::exp(log_likelihood_[i] * inv_obs);
+  for (size_t i = 0; i < n; ++i)
+    w_avg += particles_[i].weight * std::exp(log_likelihood_[i] * inv_obs);
   if (w_slow_ <= 0) {
     w_slow_ = w_fast_ = w_avg;
   } else {
@@ -269,13 +278,14 @@ void Localizer::Observe(const Observations& obs) {
     total += particles_[i].weight;
   }
   double sum_sq = 0;
-  best = 0;
+  int best = 0;  // the posterior's best: the estimate's cluster forms around it
   for (size_t i = 0; i < n; ++i) {
     particles_[i].weight /= total;
     sum_sq += particles_[i].weight * particles_[i].weight;
-    if (particles_[i].weight > particles_[static_cast<size_t>(best)].weight) best = static_cast<int>(i);
+    if (particles_[i].weight > particles_[static_cast<size_t>(best)].weight)
+      best = static_cast<int>(i);
   }
-  estimate_.fit = std::exp(log_likelihood_[static_cast<size_t>(best)] * inv_obs);
+  estimate_.fit = std::exp(max_ll * inv_obs);  // how well the likeliest particle explains the frame
   UpdateEstimate(best);
 
   // Injection share: the short-term likelihood fell below the long-term one, or even the best

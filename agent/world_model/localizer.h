@@ -25,11 +25,10 @@
 // points) cheap terms per vision frame, and nothing but an odometry accumulation on the other
 // cycles.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "agent/percept.h"
 #include "agent/world_model/camera.h"
@@ -72,17 +71,17 @@ Eigen::Vector2d ToRelative(const Pose2& pose, const Eigen::Vector2d& team_m);
 struct LocalizerParams {
   int particles = 100;
   // Motion model (per vision update; sigmas add in quadrature).
-  double odometry_translation_noise = 0.2;  ///< sigma per metre moved (x and y)
-  double odometry_rotation_noise = 0.1;     ///< sigma per radian turned
+  double odometry_translation_noise = 0.2;    ///< sigma per metre moved (x and y)
+  double odometry_rotation_noise = 0.1;       ///< sigma per radian turned
   double odometry_turn_per_metre_rad = 0.05;  ///< heading sigma per metre moved
-  double drift_m_per_cycle = 0.003;         ///< translation sigma per cycle (also roughening)
-  double drift_rad_per_cycle = 0.003;       ///< heading sigma per cycle
-  double roughen_m = 0.02;                  ///< translation sigma added at every update
-  double roughen_rad = 0.01;                ///< heading sigma added at every update
+  double drift_m_per_cycle = 0.003;           ///< translation sigma per cycle (also roughening)
+  double drift_rad_per_cycle = 0.003;         ///< heading sigma per cycle
+  double roughen_m = 0.02;                    ///< translation sigma added at every update
+  double roughen_rad = 0.01;                  ///< heading sigma added at every update
   // Landmark measurement (radial / tangential in the ground plane).
-  double landmark_distance_sigma_m = 0.06;      ///< floor
+  double landmark_distance_sigma_m = 0.06;         ///< floor
   double landmark_distance_sigma_fraction = 0.03;  ///< per metre of distance
-  double landmark_bearing_sigma_rad = 0.035;    ///< ~2 deg (reference 0.148 deg, inflated)
+  double landmark_bearing_sigma_rad = 0.035;       ///< ~2 deg (reference 0.148 deg, inflated)
   // Line measurement.
   double line_sigma_m = 0.08;               ///< floor
   double line_sigma_fraction = 0.03;        ///< per metre of distance
@@ -131,7 +130,7 @@ struct LocalizerEstimate {
   double spread_m = 10.0;     ///< rms position spread of the estimate's cluster
   double spread_rad = 3.14;   ///< rms heading spread of the cluster
   double cluster_mass = 0.0;  ///< weight share of the cluster (1 = unimodal)
-  double fit = 0.0;           ///< best particle's per-observation likelihood (1 = perfect)
+  double fit = 0.0;           ///< likeliest particle's per-observation likelihood (1 = perfect)
   double confidence = 0.0;    ///< [0, 1]: cluster_mass x fit
   int injected = 0;           ///< particles replaced at the last update
 };

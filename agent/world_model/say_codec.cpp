@@ -78,7 +78,9 @@ std::string EncodeSay(const SayMessage& m, uint16_t team_key) {
   bits.Put(static_cast<uint64_t>(std::lround(heading / kHeadingStep)) % 128, 7);
   bits.Put(Quantise(m.confidence, 0.0, 1.0 / 7.0, 3), 3);
   bits.Put(m.fallen ? 1 : 0, 1);
-  bits.Put(m.has_ball ? std::min<uint64_t>(Quantise(m.ball_age_s, 0.0, 0.1, 8), kNoBall - 1) : kNoBall, 8);
+  bits.Put(
+      m.has_ball ? std::min<uint64_t>(Quantise(m.ball_age_s, 0.0, 0.1, 8), kNoBall - 1) : kNoBall,
+      8);
   bits.Put(Quantise(m.ball_position_m.x(), kPosLo, kPosStep, 12), 12);
   bits.Put(Quantise(m.ball_position_m.y(), kPosLo, kPosStep, 12), 12);
   bits.Put(Quantise(m.ball_velocity_m_s.x(), kVelLo, kVelStep, 7), 7);

@@ -13,12 +13,11 @@
 // | heading 7 (2.8125 deg) | confidence 3 | fallen 1 | ball age 8 (0.1 s; 255 = no ball)
 // | ball x 12 | ball y 12 | ball vx 7 | ball vy 7 (0.1 m/s, -6.4..6.3) | check 16 | pad 4 (0).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 #include "agent/percept.h"
 
@@ -30,15 +29,15 @@ inline constexpr int kMaxUnum = 11;          ///< SimSpark allows 11 uniform num
 
 /// What a teammate says (team frame; the receiver's team frame is the same).
 struct SayMessage {
-  int unum = 1;                  ///< 1..11
+  int unum = 1;  ///< 1..11
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   double heading_rad = 0;
-  double confidence = 0;         ///< localisation confidence [0, 1], 3 bits
+  double confidence = 0;  ///< localisation confidence [0, 1], 3 bits
   bool fallen = false;
-  bool has_ball = false;         ///< false: the ball fields are not sent
+  bool has_ball = false;  ///< false: the ball fields are not sent
   Eigen::Vector2d ball_position_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d ball_velocity_m_s = Eigen::Vector2d::Zero();
-  double ball_age_s = 0;         ///< time since the sender last saw the ball (<= 25.4 s)
+  double ball_age_s = 0;  ///< time since the sender last saw the ball (<= 25.4 s)
 };
 
 /// The team key for a team name (both ends must use the same name).

@@ -35,6 +35,13 @@ std::shared_ptr<const FieldMap> MapOrBuild(std::shared_ptr<const FieldMap> map,
 
 }  // namespace
 
+Odometry NominalWalkOdometry(double step_x_mm, double step_y_mm, double step_turn_rad,
+                             double phase_length_s, double dt_s) {
+  if (!(phase_length_s > 0)) return {};
+  const double per_phase = dt_s / phase_length_s;
+  return {step_x_mm / 1000 * per_phase, step_y_mm / 2000 * per_phase, step_turn_rad * per_phase};
+}
+
 WorldModel::WorldModel(WorldModelConfig config, uint64_t seed, std::shared_ptr<const FieldMap> map)
     : config_(std::move(config)),
       map_(MapOrBuild(std::move(map), config_.field)),
@@ -105,8 +112,8 @@ const WorldState& WorldModel::Update(const Percept& percept, const Odometry& odo
   if (config_.use_ground_truth && percept.truth) {
     const Eigen::Vector2d p =
         FieldToTeam(percept.side, Eigen::Vector2d(percept.truth->torso_position_m.head<2>()));
-    const double heading = percept.truth->torso_yaw_rad +
-                           (percept.side == Side::kRight ? std::numbers::pi : 0.0);
+    const double heading =
+        percept.truth->torso_yaw_rad + (percept.side == Side::kRight ? std::numbers::pi : 0.0);
     state_.self.pose = {p.x(), p.y(), WrapAngle(heading)};
     state_.self.confidence = 1.0;
     state_.self.spread_m = state_.self.spread_rad = 0.0;
@@ -125,7 +132,8 @@ void WorldModel::UpdateBall(const Percept& percept, double dt_s, bool use_vision
   state_.ball.seen_now = false;
   const Pose2& pose = state_.self.pose;
   if (use_vision && percept.vision->ball) {
-    const Eigen::Vector2d rel = ObservationVector(state_.body.camera, *percept.vision->ball).head<2>();
+    const Eigen::Vector2d rel =
+        ObservationVector(state_.body.camera, *percept.vision->ball).head<2>();
     const double sigma = std::hypot(BallMeasurementSigma(config_.ball, rel.norm()),
                                     state_.self.spread_m + rel.norm() * state_.self.spread_rad);
     ball_ = ObserveBall(config_.ball, ball_, ToTeam(pose, rel), sigma, percept.time_s);
@@ -165,7 +173,8 @@ void WorldModel::UpdatePlayers(const Percept& percept, bool use_vision) {
     if (player.unum < 1 || player.unum > kMaxUnum) continue;
     const bool teammate = player.team == state_.team_name;
     if (teammate && player.unum == percept.unum) continue;
-    PlayerEstimate& p = (teammate ? state_.teammates : state_.opponents)[static_cast<size_t>(player.unum - 1)];
+    PlayerEstimate& p =
+        (teammate ? state_.teammates : state_.opponents)[static_cast<size_t>(player.unum - 1)];
     p.known = true;
     p.position_m = ToTeam(state_.self.pose, *rel);
     p.last_seen_s = percept.time_s;

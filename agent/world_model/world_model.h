@@ -5,20 +5,19 @@
 // and teammates from say messages, the fallen flag and the game state.
 //
 //   auto map = world_model::BuildFieldMap(world_model::FieldDims2011());  // share among agents
-//   world_model::WorldModel wm({.team_name = "holowalk"}, core::DeriveSeed(seed, "wm/left/3"), map);
-//   wm.NoteBeam(beam);                         // whenever the agent sends a beam
-//   const WorldState& w = wm.Update(percept, odometry);   // every cycle
-//   if (IsSayTurn(w.time_s, w.unum, 9)) action.say = wm.SayText();
+//   world_model::WorldModel wm({.team_name = "holowalk"}, core::DeriveSeed(seed, "wm/left/3"),
+//   map); wm.NoteBeam(beam);                         // whenever the agent sends a beam const
+//   WorldState& w = wm.Update(percept, odometry);   // every cycle if (IsSayTurn(w.time_s, w.unum,
+//   9)) action.say = wm.SayText();
 //
 // Odometry is the torso's motion over the last cycle in the robot frame (e.g. the walk
 // engine's nominal step velocity times 0.02 s). By default its turn is replaced by the gyro's
 // yaw rate (the 2011 gyro has no noise), which is better than any model of the walk.
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "agent/fall.h"
 #include "agent/nao_model.h"
@@ -32,19 +31,19 @@
 namespace agent::world_model {
 
 struct WorldModelConfig {
-  std::string team_name;   ///< own team (tells teammates in vision; keys say messages). Empty:
-                           ///< learnt when the agent sees its own arm or foot
-  FieldDims field{};       ///< used when no map is passed in
+  std::string team_name;  ///< own team (tells teammates in vision; keys say messages). Empty:
+                          ///< learnt when the agent sees its own arm or foot
+  FieldDims field{};      ///< used when no map is passed in
   LocalizerParams localizer{};
   BallFilterParams ball{};
   FallParams fall{};
-  bool gyro_turn = true;           ///< odometry turn from the gyro instead of the caller's
-  bool use_ground_truth = false;   ///< single-robot protocols only: pose and ball from `truth`
-  double beam_sigma_m = 0.03;      ///< particle spread around a beam pose
+  bool gyro_turn = true;          ///< odometry turn from the gyro instead of the caller's
+  bool use_ground_truth = false;  ///< single-robot protocols only: pose and ball from `truth`
+  double beam_sigma_m = 0.03;     ///< particle spread around a beam pose
   double beam_sigma_rad = 0.03;
-  int beam_stale_cycles = 2;       ///< vision frames this many cycles after a beam are stale
-  double heard_ball_sigma_m = 0.3; ///< a teammate's ball report's position sigma
-  double heard_ball_newer_s = 0.5; ///< used when this much fresher than the own sighting
+  int beam_stale_cycles = 2;           ///< vision frames this many cycles after a beam are stale
+  double heard_ball_sigma_m = 0.3;     ///< a teammate's ball report's position sigma
+  double heard_ball_newer_s = 0.5;     ///< used when this much fresher than the own sighting
   double self_part_distance_m = 0.45;  ///< a seen own-unum player this near is the agent itself
 };
 
@@ -59,7 +58,7 @@ struct SelfEstimate {
 };
 
 struct BallEstimate {
-  bool known = false;                                ///< seen (or heard) at least once
+  bool known = false;                                      ///< seen (or heard) at least once
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();    ///< team frame
   Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();  ///< team frame
   Eigen::Vector2d relative_m = Eigen::Vector2d::Zero();    ///< level frame (x forward, y left)
@@ -90,11 +89,19 @@ struct WorldState {
   bool vision_now = false;  ///< this cycle carried a (used) vision frame
   SelfEstimate self;
   BallEstimate ball;
-  std::array<PlayerEstimate, kMaxUnum> teammates{};  ///< index unum - 1; the agent's own stays unknown
+  std::array<PlayerEstimate, kMaxUnum>
+      teammates{};  ///< index unum - 1; the agent's own stays unknown
   std::array<PlayerEstimate, kMaxUnum> opponents{};
   BodyEstimate body;
   std::string team_name;  ///< as configured or learnt
 };
+
+/// The torso's nominal motion over `dt_s` for a walk step (per phase of `phase_length_s`): the
+/// torso moves step_x per phase forward but half of step_y sideways (DESIGN 6.2,
+/// utaustinvilla-walk.md 2.5). E.g. NominalWalkOdometry(walker.status().step.x_mm, ...y_mm,
+/// ...turn_rad, params.phase_length_s, 0.02) while walking, zero while standing or fallen.
+Odometry NominalWalkOdometry(double step_x_mm, double step_y_mm, double step_turn_rad,
+                             double phase_length_s, double dt_s);
 
 class WorldModel {
  public:

@@ -1,12 +1,12 @@
 // The ball filter: its friction model, convergence on a resting ball, tracking and predicting a
 // rolling ball, restarting after a kick, and the world model's ball from rendered vision.
 
-#include <catch2/catch.hpp>
+#include "agent/world_model/ball_filter.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
 
-#include "agent/world_model/ball_filter.h"
 #include "agent/world_model/world_model.h"
 #include "core/random.h"
 #include "tests/agent/world_model_render.h"
@@ -33,7 +33,8 @@ TEST_CASE("the ball's prediction follows the friction model", "[ball]") {
   // Fifty 20 ms steps equal one second in one go and the closed form.
   BallState stepped = s;
   for (int k = 0; k < 50; ++k) stepped = PredictBall(params, stepped, 0.02);
-  const Eigen::Vector2d expected = Rolling(s.position_m, s.velocity_m_s, params.friction_per_s, 1.0);
+  const Eigen::Vector2d expected =
+      Rolling(s.position_m, s.velocity_m_s, params.friction_per_s, 1.0);
   CHECK((stepped.position_m - expected).norm() < 1e-9);
   CHECK((PredictBallPosition(params, s, 1.0) - expected).norm() < 1e-9);
   CHECK((stepped.velocity_m_s - s.velocity_m_s * std::exp(-params.friction_per_s)).norm() < 1e-9);
@@ -50,7 +51,8 @@ TEST_CASE("the ball filter converges on a resting ball", "[ball]") {
   for (int k = 0; k < 60; ++k) {
     s = PredictBall(params, s, 0.06);
     // Sightings scattered by 5 cm (the own pose's jitter; vision's own noise is millimetres).
-    const Eigen::Vector2d seen = truth + Eigen::Vector2d(rng.Normal(0, kNoiseM), rng.Normal(0, kNoiseM));
+    const Eigen::Vector2d seen =
+        truth + Eigen::Vector2d(rng.Normal(0, kNoiseM), rng.Normal(0, kNoiseM));
     s = ObserveBall(params, s, seen, BallMeasurementSigma(params, 3.0), 0.06 * k);
   }
   // Bounds about 1.5 times the worst of 200 seeds.
@@ -72,7 +74,8 @@ TEST_CASE("the ball filter tracks a rolling ball and predicts where it goes", "[
   for (int k = 0; k < 20; ++k, t += frame) {  // 1.2 s of sightings every vision frame
     s = PredictBall(params, s, k == 0 ? 0 : frame);
     const Eigen::Vector2d truth = Rolling(p0, v0, c_true, t);
-    const Eigen::Vector2d seen = truth + Eigen::Vector2d(rng.Normal(0, kNoiseM), rng.Normal(0, kNoiseM));
+    const Eigen::Vector2d seen =
+        truth + Eigen::Vector2d(rng.Normal(0, kNoiseM), rng.Normal(0, kNoiseM));
     s = ObserveBall(params, s, seen, BallMeasurementSigma(params, 2.0), t);
   }
   t -= frame;
@@ -91,7 +94,8 @@ TEST_CASE("the ball filter tracks a rolling ball and predicts where it goes", "[
 TEST_CASE("a kicked ball restarts the filter", "[ball]") {
   BallFilterParams params;
   BallState s;
-  for (int k = 0; k < 20; ++k) s = ObserveBall(params, PredictBall(params, s, 0.06), {1, 1}, 0.05, 0.06 * k);
+  for (int k = 0; k < 20; ++k)
+    s = ObserveBall(params, PredictBall(params, s, 0.06), {1, 1}, 0.05, 0.06 * k);
   REQUIRE(s.sightings == 20);
   s = ObserveBall(params, PredictBall(params, s, 0.06), {3, 1}, 0.05, 1.26);
   CHECK(s.sightings == 1);
@@ -112,7 +116,8 @@ TEST_CASE("the world model follows a rolling ball it sees", "[ball]") {
     wm_test::BodyPose body;
     body.head_yaw_deg = 0;  // looks ahead, the ball in view
     const Eigen::Vector2d truth = Rolling(p0, v0, c, t);
-    wm.Update(render.Make(t, pose, body, k % 3 == 0, Eigen::Vector3d(truth.x(), truth.y(), 0.042)), Odometry{});
+    wm.Update(render.Make(t, pose, body, k % 3 == 0, Eigen::Vector3d(truth.x(), truth.y(), 0.042)),
+              Odometry{});
     if (t > 1.0) max_error = std::max(max_error, (wm.state().ball.position_m - truth).norm());
   }
   const auto& ball = wm.state().ball;

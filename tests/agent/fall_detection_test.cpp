@@ -69,7 +69,7 @@ TEST_CASE("the rest check reads the gyro", "[fall]") {
 }
 
 TEST_CASE("get-up keyframes stay inside the joint ranges and the player interpolates", "[fall][getup]") {
-  for (const agent::GetupMotion* m : {&agent::FrontGetup(), &agent::BackGetup(), &agent::ArmsOut()}) {
+  for (const agent::GetupMotion* m : {&agent::FrontGetup(), &agent::BackGetup(), &agent::FallenHold()}) {
     REQUIRE_FALSE(m->frames.empty());
     for (const auto& f : m->frames) {
       CHECK(f.duration_s > 0);

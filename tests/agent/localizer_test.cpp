@@ -3,7 +3,6 @@
 // recovery after an unannounced teleport, and the right team's mirrored frame.
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <iostream>
 
@@ -50,7 +49,8 @@ Errors ErrorOf(const WorldModel& wm, const TruePose& truth) {
 /// Runs a standing, scanning robot for `seconds`; returns the first time it was within the
 /// bounds and stayed there to the end (or a negative value).
 double TimeToConverge(WorldModel& wm, wm_test::Renderer& render, const TruePose& truth,
-                      double seconds, int& cycle, double max_m = 0.3, double max_rad = 10 * wm_test::kDeg) {
+                      double seconds, int& cycle, double max_m = 0.3,
+                      double max_rad = 10 * wm_test::kDeg) {
   double converged_at = -1;
   const int cycles = static_cast<int>(seconds / kDt);
   for (int k = 0; k < cycles; ++k, ++cycle) {
@@ -126,8 +126,12 @@ TEST_CASE("the localiser tracks a walking robot with biased odometry", "[localiz
     // Walking sway: the torso rocks +-2 deg sideways and +-1 deg forward at the step rate.
     body.roll_rad = 2 * wm_test::kDeg * std::sin(2 * wm_test::kPi * t / 0.76);
     body.tilt_rad = 1 * wm_test::kDeg * std::sin(4 * wm_test::kPi * t / 0.76);
+    // The sway's accelerations (+-1 m/s^2 sideways, +-0.5 forward) mislead the IMU's tilt.
+    body.accel_extra_m_s2 = {0.5 * std::sin(4 * wm_test::kPi * t / 0.76),
+                             1.0 * std::sin(2 * wm_test::kPi * t / 0.76), 0};
     const double c = std::cos(truth.heading_rad), s = std::sin(truth.heading_rad);
-    truth = {truth.x_m + c * forward - s * left, truth.y_m + s * forward + c * left, truth.heading_rad + turn};
+    truth = {truth.x_m + c * forward - s * left, truth.y_m + s * forward + c * left,
+             truth.heading_rad + turn};
     // The odometry overestimates forward by 20 %, misses the drift, and is noisy.
     const Odometry odo{forward * 1.2 + noise.Normal(0, 0.002), noise.Normal(0, 0.002), 0};
     wm.Update(render.Make(t + kDt, truth, body, k % 3 == 0), odo);
@@ -157,8 +161,9 @@ TEST_CASE("the localiser recovers after an unannounced teleport", "[localizer]")
     const double t0 = cycle * kDt;
     const double t = TimeToConverge(wm, render, after, 10.0, cycle);
     const Errors e = ErrorOf(wm, after);
-    INFO("trial " << trial << " moved to " << after.x_m << " " << after.y_m << " " << after.heading_rad
-                  << ": back within bounds " << t - t0 << " s after; error " << e.position_m << " m");
+    INFO("trial " << trial << " moved to " << after.x_m << " " << after.y_m << " "
+                  << after.heading_rad << ": back within bounds " << t - t0 << " s after; error "
+                  << e.position_m << " m");
     REQUIRE(t >= 0);
     CHECK(t - t0 < 6.0);
     CHECK(e.position_m < 0.3);
@@ -179,4 +184,35 @@ TEST_CASE("a right-team robot localises in its own team frame", "[localizer]") {
   REQUIRE(t >= 0);
   CHECK(e.position_m < 0.3);
   CHECK(wm.state().side == Side::kRight);
+}
+
+TEST_CASE("a wrong landmark sighting does not drag the estimate away", "[localizer]") {
+  // Every frame also reports F2R where F1R is (a mislabelled flag): the capped measurement
+  // terms keep the other landmarks and the lines in charge.
+  const TruePose truth{-2, 1, 0.3};
+  WorldModel wm(WorldModelConfig{.team_name = "us"}, 61, Map());
+  wm.ResetPose({truth.x_m, truth.y_m, truth.heading_rad});
+  wm_test::Renderer render(Side::kLeft, 62);
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = k * kDt;
+    agent::Percept p = render.Make(t, truth, Scanning(t), k % 3 == 0);
+    if (p.vision && p.vision->landmarks[2]) p.vision->landmarks[3] = p.vision->landmarks[2];
+    wm.Update(p, Odometry{});
+    worst = std::max(worst, ErrorOf(wm, truth).position_m);
+  }
+  // About 2 cm with the capped terms; uncapped Gaussians let the fake pull it about 0.2 m.
+  CHECK(worst < 0.1);
+}
+
+TEST_CASE("the same seed and percepts give the same estimates", "[localizer][determinism]") {
+  auto run = [](uint64_t seed) {
+    WorldModel wm(WorldModelConfig{.team_name = "us"}, seed, Map());
+    wm_test::Renderer render(Side::kLeft, 72);
+    int cycle = 0;
+    TimeToConverge(wm, render, {3, -2, 1.0}, 2.0, cycle);
+    return wm.state().self.pose;
+  };
+  CHECK(run(71) == run(71));
+  CHECK_FALSE(run(71) == run(73));
 }

@@ -1,13 +1,14 @@
 // Timing of the world model (a benchmark print, not a timed assertion): 18 agents on the 2011
 // field, each looking around while walking, with the ball and the other 17 robots in the scene
 // and vision every third cycle, as in a 9 vs 9 game. The percepts are rendered beforehand so only
-// WorldModel::Update is timed.
-
-#include <catch2/catch.hpp>
+// WorldModel::Update is timed, in thread CPU time (the build machine is shared: wall time there
+// includes other processes' turns).
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 
 #include "agent/world_model/world_model.h"
@@ -15,6 +16,16 @@
 #include "tests/agent/world_model_render.h"
 
 using namespace agent::world_model;
+
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
 
 TEST_CASE("world model update cost for 18 agents (benchmark print)", "[world_model][bench]") {
   constexpr int kAgents = 18, kCycles = 300;
@@ -40,8 +51,8 @@ TEST_CASE("world model update cost for 18 agents (benchmark print)", "[world_mod
       wm_test::BodyPose body;
       body.head_yaw_deg = 110 * std::sin(2 * wm_test::kPi * t / 4.0 + a);
       body.turn_rate_rad_s = 0.1;
-      pose = {pose.x_m + 0.2 * kDt * std::cos(pose.heading_rad), pose.y_m + 0.2 * kDt * std::sin(pose.heading_rad),
-              pose.heading_rad + 0.1 * kDt};
+      pose = {pose.x_m + 0.2 * kDt * std::cos(pose.heading_rad),
+              pose.y_m + 0.2 * kDt * std::sin(pose.heading_rad), pose.heading_rad + 0.1 * kDt};
       percepts[static_cast<size_t>(a)].push_back(
           render.Make(t, pose, body, k % 3 == 0, Eigen::Vector3d(0.5, 0.3, 0.042), robots));
     }
@@ -60,11 +71,12 @@ TEST_CASE("world model update cost for 18 agents (benchmark print)", "[world_mod
     }
     double vision_s = 0, other_s = 0;
     for (int k = 0; k < kCycles; ++k) {
-      const auto c0 = std::chrono::steady_clock::now();
+      const double c0 = ThreadCpuSeconds();
       for (int a = 0; a < kAgents; ++a) {
-        models[static_cast<size_t>(a)].Update(percepts[static_cast<size_t>(a)][static_cast<size_t>(k)], step);
+        models[static_cast<size_t>(a)].Update(
+            percepts[static_cast<size_t>(a)][static_cast<size_t>(k)], step);
       }
-      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      const double dt = ThreadCpuSeconds() - c0;
       (k % 3 == 0 ? vision_s : other_s) += dt;
     }
     totals_us.push_back((vision_s + other_s) / (kAgents * kCycles) * 1e6);
@@ -80,18 +92,20 @@ TEST_CASE("world model update cost for 18 agents (benchmark print)", "[world_mod
   for (int a = 0; a < kAgents; ++a) {
     for (const auto& p : percepts[static_cast<size_t>(a)]) {
       if (!p.vision) continue;
-      landmarks += static_cast<double>(std::count_if(p.vision->landmarks.begin(), p.vision->landmarks.end(),
-                                                     [](const auto& l) { return l.has_value(); }));
+      landmarks +=
+          static_cast<double>(std::count_if(p.vision->landmarks.begin(), p.vision->landmarks.end(),
+                                            [](const auto& l) { return l.has_value(); }));
       line_points += static_cast<double>(p.vision->lines.size());
     }
   }
   const double frames = kAgents * (kCycles / 3.0);
-  std::cout << "world model (median of 5): " << per_agent_cycle_us
-            << " us per agent per cycle averaged (vision cycle " << median(vision_us) << " us, other cycle "
-            << median(other_us) << " us), "
-            << per_agent_cycle_us * kAgents << " us per cycle for 18 agents; " << landmarks / frames
-            << " landmarks and " << line_points / frames << " lines per frame, "
+  std::cout << "world model (thread CPU time, median of 5): " << per_agent_cycle_us
+            << " us per agent per cycle averaged (vision cycle " << median(vision_us)
+            << " us, other cycle " << median(other_us) << " us), " << per_agent_cycle_us * kAgents
+            << " us per cycle for 18 agents; " << landmarks / frames << " landmarks and "
+            << line_points / frames << " lines per frame, "
             << models.front().localizer().params().particles << " particles\n";
   // The models did their job while being timed.
-  for (int a = 0; a < kAgents; ++a) CHECK(models[static_cast<size_t>(a)].state().self.confidence > 0.3);
+  for (int a = 0; a < kAgents; ++a)
+    CHECK(models[static_cast<size_t>(a)].state().self.confidence > 0.3);
 }

@@ -3,7 +3,6 @@
 // which builds the camera from the model's numbers independently).
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "agent/world_model/camera.h"
@@ -46,7 +45,8 @@ TEST_CASE("the torso height comes from the legs", "[camera]") {
   for (int j : {9, 15}) joints[static_cast<size_t>(j)] = -50;
   for (int j : {10, 16}) joints[static_cast<size_t>(j)] = 25;
   const double a = 25 * wm_test::kDeg;
-  const double expected = 0.115 + (0.12 * std::cos(a) - 0.005 * std::sin(a)) + 0.1 * std::cos(a) + 0.05;
+  const double expected =
+      0.115 + (0.12 * std::cos(a) - 0.005 * std::sin(a)) + 0.1 * std::cos(a) + 0.05;
   CHECK(TorsoHeightM(joints, Eigen::Matrix3d::Identity()) == Approx(expected).margin(1e-6));
   // Leaning forward 10 deg with the legs as they are puts the robot on its toes: the toe edge
   // (about 0.1 m ahead of the torso centre) drops by about 0.1 sin 10 deg.

@@ -8,12 +8,11 @@
 // plane, and noise N(0, 0.0965 %) of the distance, N(0, 0.1480 deg) horizontal and
 // N(0, 0.1225 deg) vertical (simspark-2011.md 3.1, 5.3). Field values are the 2011 field's.
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "agent/percept.h"
 #include "core/random.h"
@@ -38,6 +37,8 @@ struct BodyPose {
   double roll_rad = 0;             ///< leaning right
   double torso_height_m = 0.3623;  ///< what the bent legs below give
   double turn_rate_rad_s = 0;      ///< gyro yaw rate
+  Eigen::Vector3d accel_extra_m_s2 =
+      Eigen::Vector3d::Zero();  ///< torso's own acceleration, robot frame
 };
 
 /// A seen player: team, unum, field-frame position of its torso centre.
@@ -47,9 +48,15 @@ struct OtherRobot {
   Eigen::Vector2d field_position_m = Eigen::Vector2d::Zero();
 };
 
-inline Eigen::Matrix3d Rz(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-inline Eigen::Matrix3d Ry(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-inline Eigen::Matrix3d Rx(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
+inline Eigen::Matrix3d Rz(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+inline Eigen::Matrix3d Ry(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+inline Eigen::Matrix3d Rx(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
 
 /// Team-frame pose to the field frame of `side`.
 inline TruePose ToField(agent::Side side, const TruePose& p) {
@@ -88,16 +95,20 @@ class Renderer {
  public:
   Renderer(agent::Side side, uint64_t seed, bool noise = true)
       : side_(side), noise_(noise), rng_(seed) {
-    if (noise_) calibration_ = {rng_.Uniform(-0.005, 0.005), rng_.Uniform(-0.005, 0.005), rng_.Uniform(-0.005, 0.005)};
+    if (noise_)
+      calibration_ = {rng_.Uniform(-0.005, 0.005), rng_.Uniform(-0.005, 0.005),
+                      rng_.Uniform(-0.005, 0.005)};
   }
 
   /// Camera pose in the field frame (axes: forward, left, up of the head).
   Eigen::Isometry3d Camera(const TruePose& team_pose, const BodyPose& body) const {
     const TruePose f = ToField(side_, team_pose);
     const Eigen::Matrix3d torso = Rz(f.heading_rad) * Ry(body.tilt_rad) * Rx(body.roll_rad);
-    const Eigen::Matrix3d yaw = Rz(body.head_yaw_deg * kDeg), pitch = Ry(-body.head_pitch_deg * kDeg);
+    const Eigen::Matrix3d yaw = Rz(body.head_yaw_deg * kDeg),
+                          pitch = Ry(-body.head_pitch_deg * kDeg);
     const Eigen::Vector3d in_torso =
-        Eigen::Vector3d(0, 0, 0.09) + yaw * (Eigen::Vector3d(0, 0, 0.06) + pitch * Eigen::Vector3d(0, 0, 0.005));
+        Eigen::Vector3d(0, 0, 0.09) +
+        yaw * (Eigen::Vector3d(0, 0, 0.06) + pitch * Eigen::Vector3d(0, 0, 0.005));
     Eigen::Isometry3d cam = Eigen::Isometry3d::Identity();
     cam.linear() = torso * yaw * pitch;
     cam.translation() = Eigen::Vector3d(f.x_m, f.y_m, body.torso_height_m) + torso * in_torso;
@@ -105,8 +116,8 @@ class Renderer {
   }
 
   /// One percept. `ball_field_m` and `robots` are in the field frame.
-  agent::Percept Make(double time_s, const TruePose& team_pose, const BodyPose& body, bool with_vision,
-                      std::optional<Eigen::Vector3d> ball_field_m = std::nullopt,
+  agent::Percept Make(double time_s, const TruePose& team_pose, const BodyPose& body,
+                      bool with_vision, std::optional<Eigen::Vector3d> ball_field_m = std::nullopt,
                       const std::vector<OtherRobot>& robots = {}) {
     agent::Percept p;
     p.time_s = time_s;
@@ -118,8 +129,10 @@ class Renderer {
     p.joint_deg[0] = body.head_yaw_deg;
     p.joint_deg[1] = body.head_pitch_deg;
     const Eigen::Matrix3d level = Ry(body.tilt_rad) * Rx(body.roll_rad);
-    const Eigen::Vector3d up = level.transpose() * Eigen::Vector3d(0, 0, 9.81);
-    const Eigen::Vector3d w = level.transpose() * Eigen::Vector3d(0, 0, body.turn_rate_rad_s / kDeg);
+    const Eigen::Vector3d up =
+        level.transpose() * Eigen::Vector3d(0, 0, 9.81) + body.accel_extra_m_s2;
+    const Eigen::Vector3d w =
+        level.transpose() * Eigen::Vector3d(0, 0, body.turn_rate_rad_s / kDeg);
     p.accel_m_s2 = {-up.y(), up.x(), up.z()};  // robot (x fwd, y left) -> SimSpark (x right, y fwd)
     p.gyro_deg_s = {-w.y(), w.x(), w.z()};
     if (!with_vision) return p;
@@ -158,7 +171,8 @@ class Renderer {
   }
 
   static agent::Polar ToPolar(const Eigen::Vector3d& v) {
-    return {v.norm(), std::atan2(v.y(), v.x()) / kDeg, std::atan2(v.z(), std::hypot(v.x(), v.y())) / kDeg};
+    return {v.norm(), std::atan2(v.y(), v.x()) / kDeg,
+            std::atan2(v.z(), std::hypot(v.x(), v.y())) / kDeg};
   }
   static bool InView(const agent::Polar& p) {
     return p.distance_m > 0.1 && std::abs(p.horizontal_deg) <= 60 && std::abs(p.vertical_deg) <= 60;
@@ -180,7 +194,8 @@ class Renderer {
   std::optional<agent::SeenLine> SeeLine(const Eigen::Isometry3d& cam, const Eigen::Vector3d& a,
                                          const Eigen::Vector3d& b) {
     const Eigen::Vector3d c = cam.translation() - calibration_;
-    const Eigen::Vector3d pa = cam.linear().transpose() * (a - c), pb = cam.linear().transpose() * (b - c);
+    const Eigen::Vector3d pa = cam.linear().transpose() * (a - c),
+                          pb = cam.linear().transpose() * (b - c);
     // Liang-Barsky against the view pyramid: x >= 0.1, |y| <= tan60 x, |z| <= tan60 x.
     const double t60 = std::tan(60 * kDeg) * (1 - 1e-9);
     const Eigen::Vector3d d = pb - pa;
@@ -188,11 +203,15 @@ class Renderer {
     auto clip = [&](double value_at_a, double slope) {  // keep value_at_a + t slope >= 0
       if (std::abs(slope) < 1e-15) return value_at_a >= 0;
       const double t = -value_at_a / slope;
-      if (slope > 0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+      if (slope > 0)
+        t0 = std::max(t0, t);
+      else
+        t1 = std::min(t1, t);
       return t0 <= t1;
     };
     if (!clip(pa.x() - 0.1, d.x()) || !clip(t60 * pa.x() - pa.y(), t60 * d.x() - d.y()) ||
-        !clip(t60 * pa.x() + pa.y(), t60 * d.x() + d.y()) || !clip(t60 * pa.x() - pa.z(), t60 * d.x() - d.z()) ||
+        !clip(t60 * pa.x() + pa.y(), t60 * d.x() + d.y()) ||
+        !clip(t60 * pa.x() - pa.z(), t60 * d.x() - d.z()) ||
         !clip(t60 * pa.x() + pa.z(), t60 * d.x() + d.z())) {
       return std::nullopt;
     }

@@ -3,7 +3,6 @@
 // teammate heard by the world model.
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <set>
 
@@ -110,7 +109,8 @@ TEST_CASE("bad say messages are rejected", "[say]") {
     int accepted = 0;
     for (int k = 0; k < 20000; ++k) {
       std::string s;
-      for (int i = 0; i < kSayMessageChars; ++i) s.push_back(static_cast<char>('A' + rng.Below(26)));
+      for (int i = 0; i < kSayMessageChars; ++i)
+        s.push_back(static_cast<char>('A' + rng.Below(26)));
       if (DecodeSay(s, key)) ++accepted;
     }
     CHECK(accepted <= 3);  // the tag and the 16-bit check: ~1 in 500000
@@ -151,7 +151,8 @@ TEST_CASE("the world model hears a teammate's position and ball", "[say]") {
   listener.ResetPose({-8, 0, 0});
   wm_test::BodyPose body;
   for (int k = 0; k < 30; ++k) {
-    speaker.Update(render_speaker.Make(0.02 * k, at, body, k % 3 == 0, Eigen::Vector3d(-1, 3, 0.042)), {});
+    speaker.Update(
+        render_speaker.Make(0.02 * k, at, body, k % 3 == 0, Eigen::Vector3d(-1, 3, 0.042)), {});
   }
   REQUIRE(speaker.state().ball.known);
   const std::string said = speaker.SayText();

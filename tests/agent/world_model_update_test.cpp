@@ -2,7 +2,6 @@
 // teammates and opponents from vision, and the ground-truth option of single-robot protocols.
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "agent/world_model/world_model.h"
@@ -100,8 +99,8 @@ TEST_CASE("teammates and opponents come from vision in the team frame", "[world_
   const wm_test::TruePose pose{-6, 0, 0};
   wm.ResetPose({pose.x_m, pose.y_m, pose.heading_rad});
   // Field-frame robots: a teammate 2 m ahead (field (4, 0.5)) and an opponent at field (3, -1).
-  const std::vector<wm_test::OtherRobot> robots = {{"us", 4, {4.0, 0.5}}, {"them", 9, {3.0, -1.0}},
-                                                   {"us", 2, {6.0, 0.0}}};
+  const std::vector<wm_test::OtherRobot> robots = {
+      {"us", 4, {4.0, 0.5}}, {"them", 9, {3.0, -1.0}}, {"us", 2, {6.0, 0.0}}};
   wm_test::BodyPose body;
   body.head_pitch_deg = -20;
   const auto& w = wm.Update(render.Make(0, pose, body, true, std::nullopt, robots), {});
@@ -151,4 +150,16 @@ TEST_CASE("the gyro supplies the turn between vision frames", "[world_model]") {
   for (int k = 1; k <= 50; ++k) wm.Update(render.Make(0.02 * k, {}, turning, false), {});
   // One second at 0.5 rad/s, with no turn in the caller's odometry.
   CHECK(wm.state().self.pose.heading_rad == Catch::Detail::Approx(0.5).margin(1e-6));
+}
+
+TEST_CASE("the walk's nominal odometry moves step x per phase and half of step y",
+          "[world_model]") {
+  // 50 mm forward, 40 mm left, 0.1 rad per 0.38 s phase, over one 0.38 s stretch of 19 cycles.
+  Odometry total;
+  for (int k = 0; k < 19; ++k) total = Compose(total, NominalWalkOdometry(50, 40, 0.0, 0.38, 0.02));
+  CHECK(total.forward_m == Catch::Detail::Approx(0.05));
+  CHECK(total.left_m == Catch::Detail::Approx(0.02));
+  const Odometry turn = NominalWalkOdometry(0, 0, 0.1, 0.38, 0.02);
+  CHECK(turn.turn_rad == Catch::Detail::Approx(0.1 * 0.02 / 0.38));
+  CHECK(NominalWalkOdometry(50, 40, 0.1, 0.0, 0.02) == Odometry{});
 }
