@@ -5,12 +5,12 @@
 //   auto* bench = root.get_subcommand("bench");
 //   auto* game = bench->add_subcommand("game", "...");
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -37,7 +37,8 @@ double Median(std::vector<double> v) {
 }
 
 struct Summary {
-  double rtf = 0;
+  double rtf = 0;      ///< median over repeats, wall clock
+  double cpu_rtf = 0;  ///< median over repeats, process CPU time
   int standing = 0;
   int robots = 0;
   bool failed = false;
@@ -46,11 +47,12 @@ struct Summary {
 
 Summary RunRepeats(referee::bench::Scenario scenario, referee::PhysicsProfileKind profile,
                    const PhysicsBenchOptions& o) {
-  std::vector<double> rtfs;
+  std::vector<double> rtfs, cpu_rtfs;
   Summary s;
   for (int r = 0; r < o.repeats; ++r) {
     const auto result = referee::bench::RunScenario(scenario, profile, o.seconds, o.seed);
     rtfs.push_back(result.rtf());
+    cpu_rtfs.push_back(result.cpu_rtf());
     s.standing = result.standing;
     s.robots = result.robots;
     if (result.failed) {
@@ -59,6 +61,7 @@ Summary RunRepeats(referee::bench::Scenario scenario, referee::PhysicsProfileKin
     }
   }
   s.rtf = Median(rtfs);
+  s.cpu_rtf = Median(cpu_rtfs);
   return s;
 }
 
@@ -79,27 +82,34 @@ void RunPhysicsBench(const PhysicsBenchOptions& o) {
   }
   fmt::print("# bench physics: {} s simulated per run, median of {} runs, seed {}\n", o.seconds,
              o.repeats, o.seed);
-  fmt::print("# RTF = simulated s / wall s; standing = torso upright (z axis > 0.8) at 0.30-0.45 m\n");
-  fmt::print("{:<7} {:>14} {:>14} {:>10} {:>18} {:>18}\n", "scenario", "faithful RTF",
-             "fast RTF", "fast/faith", "faithful standing", "fast standing");
+  fmt::print(
+      "# RTF = simulated s / wall s (cpu: / process CPU s, robust on a loaded machine);\n"
+      "# standing = torso upright (z axis > 0.8) at 0.30-0.45 m, at the end of the run\n");
+  fmt::print("{:<8} {:>13} {:>9} {:>10} {:>13} {:>9} {:>10} {:>17} {:>13}\n", "scenario",
+             "faithful RTF", "fast RTF", "fast/faith", "faithful cpu", "fast cpu", "fast/faith",
+             "faithful standing", "fast standing");
   for (const auto scenario : scenarios) {
     Summary faithful, fast;
     const bool run_faithful = o.profile != "fast", run_fast = o.profile != "faithful";
     if (run_faithful) faithful = RunRepeats(scenario, referee::PhysicsProfileKind::kFaithful, o);
     if (run_fast) fast = RunRepeats(scenario, referee::PhysicsProfileKind::kFast, o);
-    auto rtf = [](bool ran, const Summary& s) {
-      return ran ? fmt::format("{:.2f}", s.rtf) : std::string("-");
+    auto rtf = [](bool ran, double value) {
+      return ran ? fmt::format("{:.2f}", value) : std::string("-");
     };
     auto standing = [](bool ran, const Summary& s) {
       return ran ? fmt::format("{}/{}{}", s.standing, s.robots, s.failed ? " FAILED" : "")
                  : std::string("-");
     };
-    const std::string ratio = run_faithful && run_fast && faithful.rtf > 0
-                                  ? fmt::format("{:.2f}x", fast.rtf / faithful.rtf)
-                                  : std::string("-");
-    fmt::print("{:<8} {:>14} {:>14} {:>10} {:>18} {:>18}\n",
-               referee::bench::ScenarioName(scenario), rtf(run_faithful, faithful),
-               rtf(run_fast, fast), ratio, standing(run_faithful, faithful),
+    auto ratio = [&](double fast_value, double faithful_value) {
+      return run_faithful && run_fast && faithful_value > 0
+                 ? fmt::format("{:.2f}x", fast_value / faithful_value)
+                 : std::string("-");
+    };
+    fmt::print("{:<8} {:>13} {:>9} {:>10} {:>13} {:>9} {:>10} {:>17} {:>13}\n",
+               referee::bench::ScenarioName(scenario), rtf(run_faithful, faithful.rtf),
+               rtf(run_fast, fast.rtf), ratio(fast.rtf, faithful.rtf),
+               rtf(run_faithful, faithful.cpu_rtf), rtf(run_fast, fast.cpu_rtf),
+               ratio(fast.cpu_rtf, faithful.cpu_rtf), standing(run_faithful, faithful),
                standing(run_fast, fast));
     for (const Summary* s : {&faithful, &fast}) {
       if (s->failed) fmt::print(stderr, "  {}\n", s->failure);
@@ -114,14 +124,17 @@ void AddBench(CLI::App& root) {
 
   static PhysicsBenchOptions options;
   auto* physics = bench->add_subcommand(
-      "physics", "Real-time factor of the physics profiles on S1W, S18W and PILEC, fast vs "
-                 "faithful in the same run");
-  physics->add_option("--seconds", options.seconds, "Simulated seconds per run")->capture_default_str();
+      "physics",
+      "Real-time factor of the physics profiles on S1W, S18W and PILEC, fast vs "
+      "faithful in the same run");
+  physics->add_option("--seconds", options.seconds, "Simulated seconds per run")
+      ->capture_default_str();
   physics->add_option("--repeats", options.repeats, "Runs per scenario and profile (median)")
       ->capture_default_str();
   physics->add_option("--scenario", options.scenarios, "Scenarios: S1W, S18W, PILEC")
       ->capture_default_str();
-  physics->add_option("--profile", options.profile, "both, fast or faithful")->capture_default_str();
+  physics->add_option("--profile", options.profile, "both, fast or faithful")
+      ->capture_default_str();
   physics->add_option("--seed", options.seed, "Run seed")->capture_default_str();
   physics->add_flag("--show-profile", options.show_profile,
                     "Print the pinned profile values and their reasons first");

@@ -49,6 +49,12 @@ function(holowalk_test folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   foreach(source ${sources})
     get_filename_component(stem ${source} NAME_WE)
+    # CTest splits test names at ';', so a test case name must not contain one.
+    file(STRINGS ${source} bad_names REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad_names)
+      message(FATAL_ERROR "${source}: a TEST_CASE name contains ';', which CTest splits into two "
+        "tests; use ',' instead: ${bad_names}")
+    endif()
     set(target ${folder}_${stem})
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE holowalk_catch_main ${ARG_DEPS})

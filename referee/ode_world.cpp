@@ -32,9 +32,9 @@ void OnMessage(int errnum, const char* msg, va_list ap) {
 // ODE's error and debug handlers must not return into ODE; a physics failure ends the run.
 void OnError(int errnum, const char* msg, va_list ap) {
   const std::string text = Format(msg, ap);
-  throw core::Error(core::ErrorKind::kPhysics,
-                    fmt::format("ODE error {}: {} (the simulation is not recoverable)", errnum,
-                                text));
+  throw core::Error(
+      core::ErrorKind::kPhysics,
+      fmt::format("ODE error {}: {} (the simulation is not recoverable)", errnum, text));
 }
 
 void InitOdeOnce() {

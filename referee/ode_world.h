@@ -4,12 +4,12 @@
 // never aborts the process, and owns one dynamics world, its top collision space and the
 // contact joint group. Bodies are registered with a name and addressed by a typed BodyId.
 
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <ode/ode.h>
 
 #include "referee/physics_profile.h"
 

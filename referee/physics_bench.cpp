@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "core/error.h"
@@ -14,7 +15,8 @@ using agent::Joint;
 agent::JointArray<double> StandPose(double crouch_rad) {
   agent::JointArray<double> q{};
   for (const Joint j : {Joint::kLHipPitch, Joint::kRHipPitch}) q[agent::Index(j)] = crouch_rad;
-  for (const Joint j : {Joint::kLKneePitch, Joint::kRKneePitch}) q[agent::Index(j)] = -2 * crouch_rad;
+  for (const Joint j : {Joint::kLKneePitch, Joint::kRKneePitch})
+    q[agent::Index(j)] = -2 * crouch_rad;
   for (const Joint j : {Joint::kLFootPitch, Joint::kRFootPitch}) q[agent::Index(j)] = crouch_rad;
   for (const Joint j : {Joint::kLShoulderPitch, Joint::kRShoulderPitch}) q[agent::Index(j)] = -1.4;
   return q;
@@ -57,7 +59,8 @@ std::vector<RobotPose> SpreadPoses(const FieldModel& field) {
     for (const double fx : {0.75, 0.45, 0.15}) {
       for (const double fy : {-0.6, 0.0, 0.6}) {
         RobotPose p;
-        p.torso_position_m = Eigen::Vector3d(side * fx * hx, side * fy * hy, RobotPose::kBeamTorsoHeightM);
+        p.torso_position_m =
+            Eigen::Vector3d(side * fx * hx, side * fy * hy, RobotPose::kBeamTorsoHeightM);
         p.heading_rad = side < 0 ? 0.0 : std::numbers::pi;
         poses.push_back(p);
       }
@@ -68,9 +71,12 @@ std::vector<RobotPose> SpreadPoses(const FieldModel& field) {
 
 std::string_view ScenarioName(Scenario s) {
   switch (s) {
-    case Scenario::kS1W: return "S1W";
-    case Scenario::kS18W: return "S18W";
-    case Scenario::kPilec: return "PILEC";
+    case Scenario::kS1W:
+      return "S1W";
+    case Scenario::kS18W:
+      return "S18W";
+    case Scenario::kPilec:
+      return "PILEC";
   }
   return "?";
 }
@@ -88,6 +94,7 @@ Scenario ScenarioByName(std::string_view name) {
 ScenarioResult RunScenario(Scenario scenario, PhysicsProfileKind profile, double seconds,
                            uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   World world(Field2011(), profile, seed);
   std::vector<RobotId> robots;
   std::vector<RobotId> pushed;
@@ -100,7 +107,10 @@ ScenarioResult RunScenario(Scenario scenario, PhysicsProfileKind profile, double
       // Four robots (one per side of the ball) start 0.6 m out; the rest stay spread.
       for (int k = 0; k < 4; ++k) {
         const double a = k * std::numbers::pi / 2;
-        poses[static_cast<size_t>(k == 0 ? 7 : k == 1 ? 16 : k == 2 ? 4 : 13)] = RobotPose{
+        poses[static_cast<size_t>(k == 0   ? 7
+                                  : k == 1 ? 16
+                                  : k == 2 ? 4
+                                           : 13)] = RobotPose{
             Eigen::Vector3d(0.6 * std::cos(a), 0.6 * std::sin(a), RobotPose::kBeamTorsoHeightM),
             a + std::numbers::pi};
       }
@@ -122,13 +132,15 @@ ScenarioResult RunScenario(Scenario scenario, PhysicsProfileKind profile, double
           const Eigen::Vector3d p = world.Readings(id).torso_pose.translation();
           const Eigen::Vector3d dir = -Eigen::Vector3d(p.x(), p.y(), 0).normalized();
           const double heading = std::atan2(dir.y(), dir.x());
-          world.MoveRobot(id, RobotPose{Eigen::Vector3d(-0.25 * dir.x(), -0.25 * dir.y(), p.z() + 0.002),
-                                        heading});
+          world.MoveRobot(
+              id,
+              RobotPose{Eigen::Vector3d(-0.25 * dir.x(), -0.25 * dir.y(), p.z() + 0.002), heading});
           world.SetExternalForce(id, 15.0 * dir);
         }
       }
       const bool stepping = scenario != Scenario::kPilec && t >= kStepStartS;
-      const agent::JointArray<double> target = stepping ? SteppingPose(t - kStepStartS) : StandPose();
+      const agent::JointArray<double> target =
+          stepping ? SteppingPose(t - kStepStartS) : StandPose();
       for (const RobotId id : robots) {
         world.SetJointVelocities(id, PControl(target, world.Readings(id).joint_rad));
       }
@@ -143,6 +155,7 @@ ScenarioResult RunScenario(Scenario scenario, PhysicsProfileKind profile, double
   for (const RobotId id : robots) result.standing += IsStanding(world.Readings(id)) ? 1 : 0;
   result.state_hash = world.StateHash();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return result;
 }
 

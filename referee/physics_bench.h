@@ -20,7 +20,8 @@ agent::JointArray<double> StandPose(double crouch_rad = 0.35);
 
 /// Stepping in place (ode-notes part 2, S1W): per leg lift = amp * max(0, sin(2 pi f t + phase)),
 /// the legs in anti-phase; lift adds hip +l, knee -2l, ankle +l to the stand pose.
-agent::JointArray<double> SteppingPose(double t_s, double frequency_hz = 2.0, double amplitude_rad = 0.2);
+agent::JointArray<double> SteppingPose(double t_s, double frequency_hz = 2.0,
+                                       double amplitude_rad = 0.2);
 
 /// v = clamp(kp (target - angle)) for every joint (rad/s; the world clamps to 6.1395).
 agent::JointArray<double> PControl(const agent::JointArray<double>& target_rad,
@@ -42,12 +43,14 @@ Scenario ScenarioByName(std::string_view name);
 struct ScenarioResult {
   double sim_s = 0.0;
   double wall_s = 0.0;
+  double cpu_s = 0.0;           ///< process CPU time (robust on a shared machine)
   int robots = 0;
   int standing = 0;
   uint64_t state_hash = 0;
-  bool failed = false;          ///< physics failure (the message is in `failure`)
+  bool failed = false;  ///< physics failure (the message is in `failure`)
   std::string failure;
   double rtf() const { return wall_s > 0 ? sim_s / wall_s : 0.0; }
+  double cpu_rtf() const { return cpu_s > 0 ? sim_s / cpu_s : 0.0; }
 };
 
 /// Runs one scenario for `seconds` of simulated time, every robot P-controlled every step.

@@ -21,11 +21,11 @@ PhysicsProfileKind ProfileByName(std::string_view name);
 /// Surface parameters of one contact pair class (mu is always infinite, as in SimSpark 2011).
 struct ContactSurface {
   double soft_erp = 0.2;
-  double soft_cfm = 0.0;          ///< 0 = mode off
-  double slip = 0.0;              ///< force-dependent slip (FDS) on both directions; 0 = off
-  double bounce = 0.0;            ///< 0 = mode off
+  double soft_cfm = 0.0;  ///< 0 = mode off
+  double slip = 0.0;      ///< force-dependent slip (FDS) on both directions; 0 = off
+  double bounce = 0.0;    ///< 0 = mode off
   double bounce_min_vel_m_s = 0.0;
-  int max_contacts = 4;           ///< contact points per geom pair
+  int max_contacts = 4;  ///< contact points per geom pair
 };
 
 struct PhysicsProfile {
@@ -36,10 +36,10 @@ struct PhysicsProfile {
   double world_cfm = 1e-5;
   double world_erp = 0.2;
   double contact_surface_layer_m = 0.001;
-  bool auto_disable_robots = true;   ///< ODE default thresholds (0.01, 0.01, 10 steps)
+  bool auto_disable_robots = true;  ///< ODE default thresholds (0.01, 0.01, 10 steps)
   bool auto_disable_ball = true;
   // Robot model.
-  bool merged_model = false;          ///< 14 bodies with universal joints instead of 23/22 hinges
+  bool merged_model = false;  ///< 14 bodies with universal joints instead of 23/22 hinges
   // Joint motors and stops (hingejoint.rsg, simspark-2011.md 1.4).
   double motor_fmax_nm = 10.0;
   double joint_cfm = 1e-8;

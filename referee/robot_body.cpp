@@ -19,16 +19,26 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 Body CarrierOf(Body b, bool merged) {
   if (!merged) return b;
   switch (b) {
-    case Body::kNeck: return Body::kHead;
-    case Body::kLShoulder: return Body::kLUpperArm;
-    case Body::kRShoulder: return Body::kRUpperArm;
-    case Body::kLElbow: return Body::kLLowerArm;
-    case Body::kRElbow: return Body::kRLowerArm;
-    case Body::kLHip1: return Body::kLHip2;
-    case Body::kRHip1: return Body::kRHip2;
-    case Body::kLAnkle: return Body::kLFoot;
-    case Body::kRAnkle: return Body::kRFoot;
-    default: return b;
+    case Body::kNeck:
+      return Body::kHead;
+    case Body::kLShoulder:
+      return Body::kLUpperArm;
+    case Body::kRShoulder:
+      return Body::kRUpperArm;
+    case Body::kLElbow:
+      return Body::kLLowerArm;
+    case Body::kRElbow:
+      return Body::kRLowerArm;
+    case Body::kLHip1:
+      return Body::kLHip2;
+    case Body::kRHip1:
+      return Body::kRHip2;
+    case Body::kLAnkle:
+      return Body::kLFoot;
+    case Body::kRAnkle:
+      return Body::kRFoot;
+    default:
+      return b;
   }
 }
 
@@ -180,9 +190,10 @@ RobotBody BuildRobot(OdeWorld& ode, const PhysicsProfile& profile, int robot_ind
       const dGeomID geom = CreateGeom(robot.space, specs[k]);
       dGeomSetBody(geom, body);
       const Eigen::Vector3d offset = specs[k].centre_m - com;
-      if (offset.squaredNorm() > 0) dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
-      tag_storage.push_back(
-          GeomTag{GeomKind::kRobotPart, robot_index, static_cast<Body>(k), FootIndex(static_cast<Body>(k))});
+      if (offset.squaredNorm() > 0)
+        dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
+      tag_storage.push_back(GeomTag{GeomKind::kRobotPart, robot_index, static_cast<Body>(k),
+                                    FootIndex(static_cast<Body>(k))});
       dGeomSetData(geom, &tag_storage.back());
       robot.tags.push_back(&tag_storage.back());
     }
@@ -196,10 +207,13 @@ RobotBody BuildRobot(OdeWorld& ode, const PhysicsProfile& profile, int robot_ind
   }
 
   auto ode_body = [&](Body b) {
-    return ode.body(robot.bodies[static_cast<size_t>(body_of_carrier[static_cast<int>(CarrierOf(b, merged))])]);
+    return ode.body(
+        robot.bodies[static_cast<size_t>(body_of_carrier[static_cast<int>(CarrierOf(b, merged))])]);
   };
   auto world_point = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(torso_pose * p); };
-  auto world_axis = [&](const Eigen::Vector3d& a) { return Eigen::Vector3d(torso_pose.linear() * a); };
+  auto world_axis = [&](const Eigen::Vector3d& a) {
+    return Eigen::Vector3d(torso_pose.linear() * a);
+  };
 
   std::array<bool, agent::kNumJoints> done{};
   if (merged) {

@@ -4,13 +4,13 @@
 // neighbour (14 bodies), pairs of hinges with a common point become universal joints; the
 // kinematics, joint angles and total mass distribution are the same.
 
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
 #include <array>
 #include <deque>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
-#include <ode/ode.h>
 
 #include "agent/nao_model.h"
 #include "referee/ode_world.h"
@@ -22,9 +22,9 @@ namespace referee {
 enum class GeomKind { kGround, kStatic, kBall, kRobotPart };
 struct GeomTag {
   GeomKind kind = GeomKind::kStatic;
-  int robot = -1;        ///< robot index for kRobotPart
+  int robot = -1;  ///< robot index for kRobotPart
   agent::Body part = agent::Body::kTorso;
-  int foot = -1;         ///< 0 left foot, 1 right foot, -1 not a foot
+  int foot = -1;  ///< 0 left foot, 1 right foot, -1 not a foot
 };
 
 /// One hinge DOF in ODE: a hinge, or axis 1 or 2 of a universal joint, with the sign that
@@ -32,22 +32,22 @@ struct GeomTag {
 struct JointDof {
   dJointID joint = nullptr;
   bool universal = false;
-  int axis = 1;          ///< universal: 1 or 2
+  int axis = 1;  ///< universal: 1 or 2
   double sign = 1.0;
 };
 
 /// A model body's frame: the ODE body carrying it and the model body's pose in that body frame.
 struct PartFrame {
-  int body = 0;                                          ///< index into RobotBody::bodies
+  int body = 0;  ///< index into RobotBody::bodies
   Eigen::Isometry3d in_body = Eigen::Isometry3d::Identity();
 };
 
 struct RobotBody {
-  std::vector<BodyId> bodies;             ///< torso first
+  std::vector<BodyId> bodies;  ///< torso first
   std::array<PartFrame, agent::kNumBodies> parts{};
   agent::JointArray<JointDof> dofs{};
-  dSpaceID space = nullptr;               ///< the robot's own space (never collided with itself)
-  std::vector<GeomTag*> tags;             ///< owned by the caller's storage
+  dSpaceID space = nullptr;    ///< the robot's own space (never collided with itself)
+  std::vector<GeomTag*> tags;  ///< owned by the caller's storage
 };
 
 /// Builds the robot in the zero pose with the torso centre at `torso_pose` (its rotation maps

@@ -1,12 +1,11 @@
 #include "referee/world.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <numbers>
 #include <set>
-
-#include <Eigen/Geometry>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -35,7 +34,7 @@ struct Robot {
 // A foot contact recorded during collision, read back after the step (FRP).
 struct FootContact {
   int robot = 0;
-  int foot = 0;             // 0 left, 1 right
+  int foot = 0;  // 0 left, 1 right
   bool foot_is_body1 = true;
   Eigen::Vector3d position_m;
   dJointFeedback* feedback = nullptr;
@@ -128,8 +127,8 @@ struct World::Impl {
         StaticBox(Eigen::Vector3d(depth, t, h),
                   Eigen::Vector3d(cx, side * (field.goal_width_m / 2 + t / 2), h / 2), 0);
       }
-      StaticBox(Eigen::Vector3d(t, field.goal_width_m, h),
-                Eigen::Vector3d(cx + s * 0.06, 0, h / 2), s * 30.0 * std::numbers::pi / 180);
+      StaticBox(Eigen::Vector3d(t, field.goal_width_m, h), Eigen::Vector3d(cx + s * 0.06, 0, h / 2),
+                s * 30.0 * std::numbers::pi / 180);
     }
   }
 
@@ -209,7 +208,8 @@ struct World::Impl {
       Robot& r = robots[i];
       for (int foot = 0; foot < 2; ++foot) {
         const Sum& s = sums[i][static_cast<size_t>(foot)];
-        std::optional<agent::FootForce>& slot = foot == 0 ? r.readings.left_foot : r.readings.right_foot;
+        std::optional<agent::FootForce>& slot =
+            foot == 0 ? r.readings.left_foot : r.readings.right_foot;
         // SimSpark's ForceResistancePerceptor: force-magnitude-weighted centre; no percept
         // without a contact or when the summed force magnitude is 0 (a disabled body).
         if (!s.any || s.weight <= 0) {
@@ -247,7 +247,8 @@ struct World::Impl {
       if (is(GeomKind::kStatic)) return profile.ball_static;
       return profile.ball_robot;
     }
-    if (a.kind == GeomKind::kRobotPart && b.kind == GeomKind::kRobotPart) return profile.robot_robot;
+    if (a.kind == GeomKind::kRobotPart && b.kind == GeomKind::kRobotPart)
+      return profile.robot_robot;
     if (is(GeomKind::kGround)) {
       const GeomTag& robot = a.kind == GeomKind::kRobotPart ? a : b;
       return robot.foot >= 0 ? profile.foot_ground : profile.robot_ground;
@@ -282,8 +283,10 @@ struct World::Impl {
 
     const bool robot_robot = t1->kind == GeomKind::kRobotPart && t2->kind == GeomKind::kRobotPart;
     if (robot_robot) touching.insert(std::minmax(t1->robot, t2->robot));
-    if (t1->kind == GeomKind::kBall && t2->kind == GeomKind::kRobotPart) ball_touchers_set.insert(t2->robot);
-    if (t2->kind == GeomKind::kBall && t1->kind == GeomKind::kRobotPart) ball_touchers_set.insert(t1->robot);
+    if (t1->kind == GeomKind::kBall && t2->kind == GeomKind::kRobotPart)
+      ball_touchers_set.insert(t2->robot);
+    if (t2->kind == GeomKind::kBall && t1->kind == GeomKind::kRobotPart)
+      ball_touchers_set.insert(t1->robot);
 
     for (int i = 0; i < n; ++i) {
       dContact& c = contact[i];
@@ -338,7 +341,6 @@ struct World::Impl {
     foot_contacts.push_back(FootContact{tag->robot, tag->foot, is_body1, pos, fb});
   }
 
-
   // --- stepping ---------------------------------------------------------------------------
 
   void ApplyForces() {
@@ -356,7 +358,8 @@ struct World::Impl {
       if (r.external_force_n.squaredNorm() > 0) {
         const dBodyID torso = TorsoBody(r);
         dBodyEnable(torso);
-        dBodyAddForce(torso, r.external_force_n.x(), r.external_force_n.y(), r.external_force_n.z());
+        dBodyAddForce(torso, r.external_force_n.x(), r.external_force_n.y(),
+                      r.external_force_n.z());
       }
     }
     drag(ode.body(ball), field.ball_linear_drag, field.ball_angular_drag);
@@ -390,15 +393,16 @@ struct World::Impl {
                           (!with_forces || (f.allFinite() && tq.allFinite()));
       std::string what;
       if (!finite) {
-        what = fmt::format("is not finite (position ({}, {}, {}), velocity ({}, {}, {}), angular "
-                           "velocity ({}, {}, {}), force ({}, {}, {}))",
-                           p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), f.x(),
-                           f.y(), f.z());
+        what = fmt::format(
+            "is not finite (position ({}, {}, {}), velocity ({}, {}, {}), angular "
+            "velocity ({}, {}, {}), force ({}, {}, {}))",
+            p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), f.x(), f.y(), f.z());
       } else if (p.cwiseAbs().maxCoeff() > profile.max_abs_position_m) {
         what = fmt::format("is at ({:.4g}, {:.4g}, {:.4g}) m, beyond {} m", p.x(), p.y(), p.z(),
                            profile.max_abs_position_m);
       } else if (v.norm() > profile.max_linear_speed_m_s) {
-        what = fmt::format("moves at {:.4g} m/s, above {} m/s", v.norm(), profile.max_linear_speed_m_s);
+        what = fmt::format("moves at {:.4g} m/s, above {} m/s", v.norm(),
+                           profile.max_linear_speed_m_s);
       } else if (w.norm() > profile.max_angular_speed_rad_s) {
         what = fmt::format("spins at {:.4g} rad/s, above {} rad/s", w.norm(),
                            profile.max_angular_speed_rad_s);
@@ -428,7 +432,7 @@ struct World::Impl {
       dWorldStep(ode.world(), profile.step_s);
     } catch (const core::Error& e) {
       dJointGroupEmpty(ode.contact_group());
-      if (failed) throw;  // named by CheckBodies
+      if (failed) throw;   // named by CheckBodies
       CheckBodies(false);  // ODE itself gave up: name a broken body if there is one
       failed = true;
       failure = fmt::format("physics failure at t = {:.2f} s (step {}, profile {}, seed {}): {}",
@@ -482,9 +486,10 @@ int64_t World::steps() const { return impl_->steps; }
 RobotId World::AddRobot(agent::Side side, int unum, const RobotPose& pose) {
   for (const Robot& r : impl_->robots) {
     if (r.side == side && r.unum == unum) {
-      throw core::UsageError("robot {} #{} is already in the world; each (side, uniform number) "
-                             "is added once",
-                             SideName(side), unum);
+      throw core::UsageError(
+          "robot {} #{} is already in the world; each (side, uniform number) "
+          "is added once",
+          SideName(side), unum);
     }
   }
   if (!pose.torso_position_m.allFinite() || !std::isfinite(pose.heading_rad)) {
@@ -512,7 +517,8 @@ int World::num_robots() const { return static_cast<int>(impl_->robots.size()); }
 
 std::optional<RobotId> World::FindRobot(agent::Side side, int unum) const {
   for (size_t i = 0; i < impl_->robots.size(); ++i) {
-    if (impl_->robots[i].side == side && impl_->robots[i].unum == unum) return RobotId{static_cast<int>(i)};
+    if (impl_->robots[i].side == side && impl_->robots[i].unum == unum)
+      return RobotId{static_cast<int>(i)};
   }
   return std::nullopt;
 }
@@ -521,9 +527,10 @@ int World::unum(RobotId robot) const { return impl_->R(robot).unum; }
 
 void World::SetJointVelocity(RobotId robot, agent::Joint joint, double velocity_rad_s) {
   Robot& r = impl_->R(robot);
-  const double v = std::isfinite(velocity_rad_s)
-                       ? std::clamp(velocity_rad_s, -agent::kMaxJointSpeedRadS, agent::kMaxJointSpeedRadS)
-                       : 0.0;
+  const double v =
+      std::isfinite(velocity_rad_s)
+          ? std::clamp(velocity_rad_s, -agent::kMaxJointSpeedRadS, agent::kMaxJointSpeedRadS)
+          : 0.0;
   const int j = agent::Index(joint);
   r.commands[j] = v;
   const JointDof& dof = r.body.dofs[j];

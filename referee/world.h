@@ -22,14 +22,13 @@
 // explodes (absurd speed or position); the message names the body and the value. The world
 // must not be stepped again after that.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "agent/joints.h"
 #include "agent/percept.h"

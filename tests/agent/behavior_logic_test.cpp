@@ -220,7 +220,7 @@ TEST_CASE("set switching: Final's positioning near the ball, sprint within 15 de
   CHECK(ChooseSet(p, SwitchingRule::kSprint, R::kGoToTarget, 0.3, 5.0) == R::kSprint);
 }
 
-TEST_CASE("behaviour: beam once per beam mode, to the own half; stand while fallen", "[behavior]") {
+TEST_CASE("behaviour: beam once per beam mode, to the own half, stand while fallen", "[behavior]") {
   Behavior b(BehaviorConfig{});
   BehaviorView v = PlayOnView(4, {-9.0, 5.0}, 0.0, {0.0, 0.0});
   v.play_mode = agent::PlayMode::kBeforeKickOff;

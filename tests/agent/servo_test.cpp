@@ -80,7 +80,7 @@ TEST_CASE("servo commands never exceed the speed limit or drive a joint past its
   }
 }
 
-TEST_CASE("both servos converge on a simulated first-order joint; the predictive one faster", "[servo]") {
+TEST_CASE("both servos converge on a simulated first-order joint, the predictive one faster", "[servo]") {
   const int knee = agent::Index(agent::Joint::kLKneePitch);
   ServoParams predictive;
   ServoParams released;

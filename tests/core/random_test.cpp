@@ -7,7 +7,7 @@
 #include "core/random.h"
 #include "core/text.h"
 
-TEST_CASE("the same seed repeats the same stream; derived streams differ", "[core][random]") {
+TEST_CASE("the same seed repeats the same stream, derived streams differ", "[core][random]") {
   core::Rng a(42), b(42), c(43);
   for (int i = 0; i < 100; ++i) {
     const auto x = a.NextU64();

@@ -149,7 +149,7 @@ TEST_CASE("a five-agent league runs end to end with the fake worker") {
   CHECK_THAT(again.err, Catch::Contains("league resume --db"));
 }
 
-TEST_CASE("crashing, hanging and garbled workers are retried; failures are reported apart") {
+TEST_CASE("crashing, hanging and garbled workers are retried, failures are reported apart") {
   const auto dir = TempDir("faults");
   std::filesystem::create_directories(dir / "state");
   WriteFile(dir / "faults.toml",
@@ -163,7 +163,7 @@ TEST_CASE("crashing, hanging and garbled workers are retried; failures are repor
                                "HOLOWALK_FAKE_GAME_STATE=" + (dir / "state").string());
   INFO(run.err);
   CHECK(run.status == 1);  // failed games remain
-  CHECK_THAT(run.err, Catch::Contains("2 game(s) failed for infrastructure reasons after 3 attempts"));
+  CHECK_THAT(run.err, Catch::Contains("2 game(s) failed (listed above: crashes, hangs and bad records were tried 3 times"));
 
   const json games = ReportJson(dir, "games", db);
   REQUIRE(games["games"].size() == 10);
@@ -236,7 +236,7 @@ TEST_CASE("a league killed with SIGKILL or stopped with Ctrl-C resumes to the sa
 
   // The reference: the same league, uninterrupted.
   const std::string reference_db = (dir / "reference.db").string();
-  const auto reference = RunHolowalk(dir, "league run " + config + " --db " + reference_db + " --jobs 3" + kWorker);
+  const auto reference = RunHolowalk(dir, "league run " + config + " --db " + reference_db + " --jobs 2" + kWorker);
   INFO(reference.err);
   REQUIRE(reference.status == 0);
   const json cross = ReportJson(dir, "cross", reference_db);
@@ -292,6 +292,17 @@ TEST_CASE("league and report command-line errors name the file, the key and what
                                         (dir / "y.db").string() + " --games-per-pairing 3" + kWorker);
   CHECK(odd.status == 2);
   CHECK_THAT(odd.err, Catch::Contains("--games-per-pairing: `games_per_pairing` = 3 is odd"));
+
+  // With holowalk itself as the worker, the agents are loaded before anything is scheduled.
+  WriteFile(dir / "agents.toml", "name = \"a\"\nagents = [\"initial\", \"NoSuchAgent\"]\n"
+                                 "format = \"round-robin\"\ngames_per_pairing = 2\n"
+                                 "half_seconds = 1\nprofile = \"fast\"\nseed = 1\n");
+  const auto agents = RunHolowalk(dir, "league run " + (dir / "agents.toml").string() + " --db " +
+                                           (dir / "z.db").string());
+  CHECK(agents.status == 2);
+  CHECK_THAT(agents.err, Catch::Contains((dir / "agents.toml").string() + ":2: `agents`: 1 of 2 agents cannot play"));
+  CHECK_THAT(agents.err, Catch::Contains("agent \"NoSuchAgent\""));
+  CHECK_FALSE(std::filesystem::exists(dir / "z.db"));
 
   const auto missing = RunHolowalk(dir, "league resume --db " + (dir / "none.db").string());
   CHECK(missing.status == 2);

@@ -56,7 +56,7 @@ TEST_CASE("creating a league over an existing one points at resume") {
   }
 }
 
-TEST_CASE("results are final once ok or aborted; a failed one is replaced") {
+TEST_CASE("results are final once ok or aborted, a failed one is replaced") {
   const auto dir = league_test::TempDir("store-results");
   auto store = league::LeagueStore::Create((dir / "l.db").string(), SmallConfig(), "b");
   store.WriteResult(Ok(0, 2, 1));

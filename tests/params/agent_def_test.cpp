@@ -62,7 +62,7 @@ walk = "initial"
 
 }  // namespace
 
-TEST_CASE("shipped agents: Initial and Fast load; learned-set agents name the missing file",
+TEST_CASE("shipped agents: Initial and Fast load, learned-set agents name the missing file",
           "[params][agent]") {
   const auto initial = params::LoadAgentDefinition("Initial");
   CHECK(initial.name == "Initial");
@@ -141,7 +141,7 @@ TEST_CASE("agent files: unknown keys, bad values and missing roles are usage err
   CHECK(message.find("final") != std::string::npos);  // did you mean
 }
 
-TEST_CASE("agent files: sets by relative path; the hash follows the file and every set",
+TEST_CASE("agent files: sets by relative path, the hash follows the file and every set",
           "[params][agent]") {
   TempDir dir;
   const std::string initial_text = ReadFile(params::SourceSetsDir() / "initial.toml");

@@ -223,7 +223,7 @@ TEST_CASE("bounded CMA-ES keeps candidates inside and finds an optimum on the bo
   CHECK(cma.best_candidate() == best_x);  // the very candidate Ask returned, bit for bit
 }
 
-TEST_CASE("the same seed gives bit-identical candidates; another seed differs",
+TEST_CASE("the same seed gives bit-identical candidates, another seed differs",
           "[params][cmaes][determinism]") {
   auto config = StartAt(0.0, 8, 0.5, 1234);
   config.lower_bounds.assign(8, -0.7);

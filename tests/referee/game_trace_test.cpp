@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "agent/soccer_agent.h"
-#include "params/agent_def.h"
+#include "tests/agent/walk_test_params.h"
 #include "referee/game.h"
 
 namespace {
@@ -23,12 +23,25 @@ std::string Env(const char* name, const char* fallback) {
 }  // namespace
 
 TEST_CASE("trace a short game", "[.trace]") {
-  const auto left = params::LoadAgentDefinition(Env("TRACE_LEFT", "Fast"));
-  const auto right = params::LoadAgentDefinition(Env("TRACE_RIGHT", "Initial"));
+  // Agents by walk: "fast" (utaustinvilla-pos-t0) or "initial"; policy from TRACE_POLICY_*.
+  struct Def {
+    std::string name;
+    agent::walk::WalkParams walk;
+    agent::behavior::MovementPolicy policy;
+  };
+  auto def = [](const std::string& which, const std::string& policy) {
+    return Def{which, which == "fast" ? walk_test::PosT0() : walk_test::Initial(),
+               agent::behavior::MovementPolicyByName(policy)};
+  };
+  const Def left = def(Env("TRACE_LEFT", "fast"), Env("TRACE_POLICY_LEFT", "turn-toward"));
+  const Def right = def(Env("TRACE_RIGHT", "initial"), Env("TRACE_POLICY_RIGHT", "turn-toward"));
   const double seconds = std::stod(Env("TRACE_SECONDS", "20"));
   std::vector<agent::SoccerAgent*> agents;
-  auto team = [&](const params::AgentDefinition& def, const std::string& name) {
-    auto config = params::SoccerConfigFor(def, name);
+  auto team = [&](const Def& d, const std::string& name) {
+    agent::SoccerAgentConfig config;
+    config.team_name = name;
+    config.behavior.policy = d.policy;
+    config.sets[0] = d.walk;
     auto map = agent::world_model::BuildFieldMap(agent::world_model::FieldDims2011());
     referee::TeamSetup setup;
     setup.team_name = name;
@@ -58,7 +71,7 @@ TEST_CASE("trace a short game", "[.trace]") {
       const double sgn = r.side == agent::Side::kLeft ? 1 : -1;
       fmt::print(
           "  {}{} true ({:6.2f},{:6.2f},{:5.0f}) est ({:6.2f},{:6.2f},{:5.0f}) c{:.2f} ball {} "
-          "({:5.2f},{:5.2f}) age {:4.1f} | {} {} {} tgt ({:5.2f},{:5.2f},{}) z{:.2f}\n",
+          "({:5.2f},{:5.2f}) age {:4.1f} | {} {} {} tgt ({:5.2f},{:5.2f},{}) z{:.2f} st{} step {:.1f} f{}\n",
           r.side == agent::Side::kLeft ? 'L' : 'R', r.unum, sgn * r.torso_pose.translation().x(),
           sgn * r.torso_pose.translation().y(),
           std::atan2(sgn * f.y(), sgn * f.x()) * 180 / std::numbers::pi, w.self.pose.x_m,
@@ -68,10 +81,26 @@ TEST_CASE("trace a short game", "[.trace]") {
           d.dribble ? agent::behavior::DribblePhaseName(*d.dribble) : "-",
           agent::WalkerModeName(a->walker().status().mode), d.target.x_m, d.target.y_m,
           d.target.heading_deg ? fmt::format("{:.0f}", *d.target.heading_deg) : "-",
-          r.torso_pose.translation().z());
+          r.torso_pose.translation().z(), d.stand, a->walker().status().step.x_mm, a->walker().status().falls);
     }
   };
   const auto result = referee::RunGame(config, team(left, left.name + "-L"), team(right, right.name + "-R"));
   fmt::print("score {}:{} aborted {} {}\n", result.score_left, result.score_right, result.aborted,
              result.error);
+}
+
+TEST_CASE("debug walker target", "[.dbg]") {
+  agent::Walker w(walk_test::Initial());
+  agent::Percept p;
+  p.accel_m_s2 = Eigen::Vector3d(0, 0, 9.81);
+  w.Stand();
+  w.Think(p);
+  agent::TargetCommand t;
+  t.x_m = 1.3;
+  t.heading_deg = -1;
+  w.SetTarget(t);
+  for (int i = 0; i < 3; ++i) {
+    w.Think(p);
+    fmt::print("mode {} step {} {}\n", agent::WalkerModeName(w.status().mode), w.status().step.x_mm, agent::StepTowardTarget(w.config().walk, t).x_mm);
+  }
 }

@@ -48,7 +48,7 @@ TEST_CASE("a rejected say reaches nobody, not even the speaker", "[hear]") {
   for (auto& state : crowd.states) CHECK(referee::CollectHeard(config, state, 1.0).empty());
 }
 
-TEST_CASE("the speaker hears itself; others within 50 m hear it with a direction", "[hear]") {
+TEST_CASE("the speaker hears itself, others within 50 m hear it with a direction", "[hear]") {
   const HearConfig config;
   Crowd crowd;
   crowd.Add(Side::kLeft, 1, {0, 0, 0.3});     // speaker

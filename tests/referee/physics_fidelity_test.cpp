@@ -1,10 +1,9 @@
 // Physics facts in both profiles and the fidelity suite (DESIGN 4): fast against faithful,
 // same seeds, same scenarios.
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-
-#include <catch2/catch.hpp>
 
 #include "referee/physics_bench.h"
 #include "referee/world.h"
@@ -22,7 +21,8 @@ constexpr uint64_t kSeed = 11;
 
 void ControlAll(World& world, const std::vector<referee::RobotId>& ids,
                 const agent::JointArray<double>& target) {
-  for (const auto id : ids) world.SetJointVelocities(id, bench::PControl(target, world.Readings(id).joint_rad));
+  for (const auto id : ids)
+    world.SetJointVelocities(id, bench::PControl(target, world.Readings(id).joint_rad));
 }
 
 int Steps(double seconds) { return static_cast<int>(std::lround(seconds / World::kStepS)); }
@@ -37,8 +37,8 @@ struct StandResult {
 // Held in the stand pose for `seconds`; settled height taken at 2 s.
 StandResult Stand(PhysicsProfileKind profile, double seconds, double start_z) {
   World world(referee::Field2011(), profile, kSeed);
-  const auto id = world.AddRobot(agent::Side::kLeft, 1,
-                                 RobotPose{Eigen::Vector3d(0, 0, start_z), 0.0});
+  const auto id =
+      world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(0, 0, start_z), 0.0});
   StandResult r;
   for (int s = 0; s < Steps(seconds); ++s) {
     ControlAll(world, {id}, bench::StandPose());
@@ -46,7 +46,8 @@ StandResult Stand(PhysicsProfileKind profile, double seconds, double start_z) {
     const auto& readings = world.Readings(id);
     const double z = readings.torso_pose.translation().z();
     if (s + 1 == Steps(2.0)) r.settled_z = z;
-    if (s + 1 > Steps(2.0)) r.max_deviation_m = std::max(r.max_deviation_m, std::abs(z - r.settled_z));
+    if (s + 1 > Steps(2.0))
+      r.max_deviation_m = std::max(r.max_deviation_m, std::abs(z - r.settled_z));
     r.min_uprightness = std::min(r.min_uprightness, referee::TorsoUprightness(readings));
     r.final_z = z;
   }
@@ -71,7 +72,8 @@ TEST_CASE("a robot held in the stand pose stays upright 60 s within 1 cm of its 
   CHECK(std::abs(results[0].final_z - results[1].final_z) < 0.01);
 }
 
-TEST_CASE("fidelity: a robot dropped from 0.1 m rests at the same torso height", "[physics][fidelity]") {
+TEST_CASE("fidelity: a robot dropped from 0.1 m rests at the same torso height",
+          "[physics][fidelity]") {
   // Sole 0.1 m above the ground at the start (torso 0.385 m above the sole in the zero pose).
   const double start_z = 0.385 + 0.1;
   std::array<StandResult, 2> results;
@@ -111,7 +113,8 @@ TEST_CASE("fidelity: a robot pushed into a standing one moves it as far", "[phys
   for (size_t p = 0; p < 2; ++p) {
     World world(referee::Field2011(), kProfiles[p], kSeed);
     const auto b = world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(0, 0, 0.4), 0});
-    const auto a = world.AddRobot(agent::Side::kLeft, 2, RobotPose{Eigen::Vector3d(-0.3, 0, 0.4), 0});
+    const auto a =
+        world.AddRobot(agent::Side::kLeft, 2, RobotPose{Eigen::Vector3d(-0.3, 0, 0.4), 0});
     double contact_t = -1;
     Eigen::Vector3d b_start = Eigen::Vector3d::Zero();
     for (int s = 0; s < Steps(4.0); ++s) {
@@ -155,7 +158,7 @@ TEST_CASE("a robot pushed over falls and lies on the ground without a physics fa
     }
     const auto& r = world.Readings(id);
     CAPTURE(referee::ProfileName(profile), r.torso_pose.translation());
-    CHECK(r.torso_pose.translation().z() < 0.2);  // on the ground
+    CHECK(r.torso_pose.translation().z() < 0.2);   // on the ground
     CHECK(r.torso_pose.translation().z() > 0.03);  // not through it
     CHECK_FALSE(bench::IsStanding(r));
   }

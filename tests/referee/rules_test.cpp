@@ -119,7 +119,7 @@ const Eigen::Vector3d kNoMove(1e9, 1e9, 1e9);
 
 // --- clock, halves, kick-off ------------------------------------------------------------------
 
-TEST_CASE("the clock stops in BeforeKickOff; kick-offs alternate by half; halves end at 300 and "
+TEST_CASE("the clock stops in BeforeKickOff, kick-offs alternate by half, halves end at 300 and "
           "600 s", "[referee][rules]") {
   Script s;
   s.Add(kL, 9, -3, 0);

@@ -82,7 +82,7 @@ TEST_CASE("an action answering the percept of cycle k first shows in the percept
   CHECK(sim.world().JointVelocityCommands(referee::RobotId{0})[kHeadYaw] == 0.0);
 }
 
-TEST_CASE("vision arrives every third cycle; time advances 20 ms a cycle", "[simulation]") {
+TEST_CASE("vision arrives every third cycle, time advances 20 ms a cycle", "[simulation]") {
   Simulation sim(SimulationConfig{});
   ScriptedAgent* agent = AddScripted(sim, Setup(Side::kLeft, 2, -3, 0));
   sim.Run(12);

@@ -1,9 +1,8 @@
 // Determinism: the same scenario twice gives the same state hash, step for step.
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-
-#include <catch2/catch.hpp>
 
 #include "referee/physics_bench.h"
 #include "referee/world.h"
@@ -24,7 +23,8 @@ uint64_t MixedScenarioHash(PhysicsProfileKind profile, double seconds, uint64_t 
   const std::array<size_t, 4> pile = {4, 7, 13, 16};
   for (size_t k = 0; k < pile.size(); ++k) {
     const double a = static_cast<double>(k) * std::numbers::pi / 2;
-    poses[pile[k]] = RobotPose{Eigen::Vector3d(0.35 * std::cos(a), 0.35 * std::sin(a), 0.4), a + std::numbers::pi};
+    poses[pile[k]] = RobotPose{Eigen::Vector3d(0.35 * std::cos(a), 0.35 * std::sin(a), 0.4),
+                               a + std::numbers::pi};
   }
   std::vector<referee::RobotId> ids;
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -50,7 +50,8 @@ uint64_t MixedScenarioHash(PhysicsProfileKind profile, double seconds, uint64_t 
 
 }  // namespace
 
-TEST_CASE("determinism: 18 robots stepping, a pile and a moving ball, 4 s, twice", "[world][determinism]") {
+TEST_CASE("determinism: 18 robots stepping, a pile and a moving ball, 4 s, twice",
+          "[world][determinism]") {
   for (const auto profile : {PhysicsProfileKind::kFast, PhysicsProfileKind::kFaithful}) {
     CAPTURE(referee::ProfileName(profile));
     const uint64_t first = MixedScenarioHash(profile, 4.0, 5);

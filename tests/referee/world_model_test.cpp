@@ -1,9 +1,8 @@
 // The ODE world: model values reach ODE, joint conventions, readings, beam, ball, failures.
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-
-#include <catch2/catch.hpp>
 
 #include "agent/nao_model.h"
 #include "core/error.h"
@@ -86,7 +85,8 @@ TEST_CASE("zero pose readings: joint angles 0, parts where the model puts them",
   }
 }
 
-TEST_CASE("heading 0 faces +x: the robot's forward construction axis +y maps to field +x", "[world]") {
+TEST_CASE("heading 0 faces +x: the robot's forward construction axis +y maps to field +x",
+          "[world]") {
   World world(referee::Field2011());
   const auto id = world.AddRobot(agent::Side::kLeft, 1, RobotPose{});
   const Eigen::Vector3d forward = world.Readings(id).torso_pose.linear() * Eigen::Vector3d::UnitY();
@@ -98,15 +98,18 @@ TEST_CASE("velocity commands are clamped to 6.1395 rad/s and persist", "[world]"
   const auto id = world.AddRobot(agent::Side::kLeft, 1, RobotPose{});
   world.SetJointVelocity(id, Joint::kHeadYaw, 100.0);
   world.SetJointVelocity(id, Joint::kHeadPitch, -100.0);
-  CHECK(world.JointVelocityCommands(id)[agent::Index(Joint::kHeadYaw)] == agent::kMaxJointSpeedRadS);
-  CHECK(world.JointVelocityCommands(id)[agent::Index(Joint::kHeadPitch)] == -agent::kMaxJointSpeedRadS);
+  CHECK(world.JointVelocityCommands(id)[agent::Index(Joint::kHeadYaw)] ==
+        agent::kMaxJointSpeedRadS);
+  CHECK(world.JointVelocityCommands(id)[agent::Index(Joint::kHeadPitch)] ==
+        -agent::kMaxJointSpeedRadS);
   for (int s = 0; s < 5; ++s) world.Step();
   // 5 steps at the clamped speed (persisting, no new command): ~0.614 rad of head yaw.
   CHECK(world.Readings(id).joint_rad[agent::Index(Joint::kHeadYaw)] ==
         Approx(5 * World::kStepS * agent::kMaxJointSpeedRadS).margin(0.05));
 }
 
-TEST_CASE("a positive hip pitch swings the leg forward, a positive head yaw turns left", "[world]") {
+TEST_CASE("a positive hip pitch swings the leg forward, a positive head yaw turns left",
+          "[world]") {
   for (const auto profile : kProfiles) {
     World world(referee::Field2011(), profile);
     const auto id = world.AddRobot(agent::Side::kLeft, 1, RobotPose{});
@@ -116,8 +119,10 @@ TEST_CASE("a positive hip pitch swings the leg forward, a positive head yaw turn
     HoldPose(world, id, q, 0.3);
     const auto& r = world.Readings(id);
     const Eigen::Isometry3d to_torso = r.torso_pose.inverse();
-    const Eigen::Vector3d lfoot = to_torso * r.part_positions_m[static_cast<size_t>(agent::BodyPart::kLFoot)];
-    const Eigen::Vector3d rfoot = to_torso * r.part_positions_m[static_cast<size_t>(agent::BodyPart::kRFoot)];
+    const Eigen::Vector3d lfoot =
+        to_torso * r.part_positions_m[static_cast<size_t>(agent::BodyPart::kLFoot)];
+    const Eigen::Vector3d rfoot =
+        to_torso * r.part_positions_m[static_cast<size_t>(agent::BodyPart::kRFoot)];
     CAPTURE(referee::ProfileName(profile), lfoot, rfoot);
     CHECK(lfoot.y() > rfoot.y() + 0.05);  // construction +y is forward
     // Head yaw +: the head's forward (+y) axis turns toward the robot's left (-x).
@@ -166,7 +171,8 @@ TEST_CASE("accelerometer reads about (0, 0, 9.81) and the gyro about 0 at rest",
   }
 }
 
-TEST_CASE("foot force sensors carry the robot's weight while standing, nothing in the air", "[world]") {
+TEST_CASE("foot force sensors carry the robot's weight while standing, nothing in the air",
+          "[world]") {
   for (const auto profile : kProfiles) {
     World world(referee::Field2011(), profile);
     const auto id = world.AddRobot(agent::Side::kLeft, 1, RobotPose{});
@@ -205,7 +211,8 @@ TEST_CASE("beam: torso at z 0.4 with a pure yaw, joints kept, velocities zeroed"
     CHECK(referee::TorsoUprightness(r) == Approx(1.0));
     const Eigen::Vector3d forward = r.torso_pose.linear() * Eigen::Vector3d::UnitY();
     CHECK(std::atan2(forward.y(), forward.x()) == Approx(0.7));
-    for (int j = 0; j < agent::kNumJoints; ++j) CHECK(r.joint_rad[j] == Approx(before[j]).margin(1e-6));
+    for (int j = 0; j < agent::kNumJoints; ++j)
+      CHECK(r.joint_rad[j] == Approx(before[j]).margin(1e-6));
     CHECK(r.gyro_deg_s.norm() == 0.0);
   }
 }
@@ -225,7 +232,8 @@ TEST_CASE("a dropped ball comes to rest at z = radius", "[world]") {
 
 TEST_CASE("ball touches and robot contacts are reported", "[world]") {
   World world(referee::Field2011());
-  const auto a = world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(-0.3, 0, 0.4), 0.0});
+  const auto a =
+      world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(-0.3, 0, 0.4), 0.0});
   const auto b = world.AddRobot(agent::Side::kRight, 1,
                                 RobotPose{Eigen::Vector3d(0.5, 0.0, 0.4), std::numbers::pi});
   CHECK_FALSE(world.LastBallTouch().has_value());
@@ -239,7 +247,8 @@ TEST_CASE("ball touches and robot contacts are reported", "[world]") {
   CHECK(world.LastBallTouch()->robot == a);
   CHECK(world.LastBallTouch()->time_s > 0);
   CHECK(world.RobotContacts().empty());
-  world.MoveRobot(b, RobotPose{Eigen::Vector3d(-0.16, 0.0, 0.5), std::numbers::pi});  // back to back
+  world.MoveRobot(b,
+                  RobotPose{Eigen::Vector3d(-0.16, 0.0, 0.5), std::numbers::pi});  // back to back
   bool contact = false;
   for (int s = 0; s < 20 && !contact; ++s) {
     world.Step();
@@ -315,7 +324,8 @@ TEST_CASE("the state hash tells states apart", "[world]") {
 TEST_CASE("accelerometer reads about 0 in free fall", "[world]") {
   for (const auto profile : kProfiles) {
     World world(referee::Field2011(), profile);
-    const auto id = world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(0, 0, 5.0), 0.3});
+    const auto id =
+        world.AddRobot(agent::Side::kLeft, 1, RobotPose{Eigen::Vector3d(0, 0, 5.0), 0.3});
     for (int s = 0; s < 10; ++s) world.Step();
     CAPTURE(referee::ProfileName(profile), world.Readings(id).accel_m_s2);
     CHECK(world.Readings(id).accel_m_s2.norm() < 0.2);

@@ -1,0 +1,170 @@
+// `holowalk learn` (params/learn.h): checkpoints, resume after SIGKILL, finished runs, and
+// infrastructure-failure scoring. Uses the tiny test task (3.5 s course, 4 x 3).
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "core/sqlite.h"
+#include "params/evaluation.h"
+#include "params/learn.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTinyTask = (fs::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-task.toml").string();
+
+fs::path TempDir(const std::string& name) {
+  const auto dir = fs::temp_directory_path() /
+                   ("holowalk-learn-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+struct Run {
+  int status = -1;  ///< exit status, or 128 + signal
+  std::string err;
+};
+
+Run Learn(const fs::path& dir, const std::string& db, const std::string& extra_env = "") {
+  const std::string command = "cd " + dir.string() + " && " + extra_env + " " + HOLOWALK_BINARY +
+                              " learn --task " + kTinyTask + " --db " + db + " --out " + db +
+                              ".toml --jobs 2 >/dev/null 2>" + db + ".err </dev/null";
+  const int raw = std::system(command.c_str());
+  Run r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  std::ifstream in(dir / (db + ".err"));
+  std::stringstream s;
+  s << in.rdbuf();
+  r.err = s.str();
+  return r;
+}
+
+struct Stored {
+  std::vector<std::string> states;  ///< optimiser state after each generation
+  std::vector<double> fitnesses;    ///< every candidate, in order
+  std::vector<std::string> weights;
+};
+
+Stored Read(const fs::path& path) {
+  core::DatabaseOptions options;
+  options.read_only = true;
+  core::Database db(path.string(), options);
+  Stored s;
+  auto g = db.Prepare("SELECT cmaes_state, next_fw, next_bw, next_sw FROM learn_generation ORDER BY generation");
+  while (g.Step()) {
+    s.states.push_back(g.ColumnText(0));
+    s.weights.push_back(std::to_string(g.ColumnDouble(1)) + std::to_string(g.ColumnDouble(2)) +
+                        std::to_string(g.ColumnDouble(3)));
+  }
+  auto c = db.Prepare("SELECT fitness FROM learn_candidate ORDER BY generation, idx");
+  while (c.Step()) s.fitnesses.push_back(c.ColumnDouble(0));
+  return s;
+}
+
+std::string WalkSection(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  const auto at = text.find("[walk]");
+  return at == std::string::npos ? std::string() : text.substr(at);
+}
+
+}  // namespace
+
+TEST_CASE("an interrupted learn resumes and ends exactly as an uninterrupted one") {
+  const auto dir = TempDir("resume");
+  const Run whole = Learn(dir, "whole.db");
+  INFO(whole.err);
+  REQUIRE(whole.status == 0);
+
+  // Killed with SIGKILL right after committing generation 1 (the testing hook raises it).
+  const Run killed = Learn(dir, "split.db", "HOLOWALK_TEST_KILL_AFTER_GENERATIONS=1");
+  INFO(killed.err);
+  CHECK(killed.status == 128 + SIGKILL);
+  CHECK(Read(dir / "split.db").states.size() == 1);
+  CHECK_FALSE(fs::exists(dir / "split.db.toml"));
+
+  const Run resumed = Learn(dir, "split.db");
+  INFO(resumed.err);
+  REQUIRE(resumed.status == 0);
+  CHECK(resumed.err.find("resuming after generation 1") != std::string::npos);
+
+  const Stored a = Read(dir / "whole.db");
+  const Stored b = Read(dir / "split.db");
+  REQUIRE(a.states.size() == 3);
+  CHECK(a.states == b.states);  // bit-exact optimiser states (hex floats)
+  CHECK(a.fitnesses == b.fitnesses);
+  CHECK(a.weights == b.weights);
+  CHECK(a.fitnesses.size() == 12);
+  const std::string walk = WalkSection(dir / "whole.db.toml");
+  CHECK_FALSE(walk.empty());
+  CHECK(walk == WalkSection(dir / "split.db.toml"));
+
+  // A finished run says so and changes nothing.
+  const Run again = Learn(dir, "whole.db");
+  CHECK(again.status == 0);
+  CHECK(again.err.find("is finished") != std::string::npos);
+  CHECK(Read(dir / "whole.db").states == a.states);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a store of another run is refused") {
+  const auto dir = TempDir("mismatch");
+  params::LearnConfig config;
+  config.task = kTinyTask;
+  config.generations = 1;
+  config.db_path = (dir / "x.db").string();
+  config.worker_argv = {"/bin/false"};
+  config.max_attempts = 1;
+  config.jobs = 2;
+  std::ostringstream log;
+  params::RunLearn(config, log);
+  config.seed = 99;
+  CHECK_THROWS_WITH(params::RunLearn(config, log), Catch::Contains("seed"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("candidates whose workers fail score as falling on every segment") {
+  const auto dir = TempDir("infra");
+  params::LearnConfig config;
+  config.task = kTinyTask;
+  config.generations = 1;
+  config.db_path = (dir / "f.db").string();
+  config.worker_argv = {"/bin/false"};  // exit 1: an infrastructure failure, retried
+  config.max_attempts = 2;
+  config.jobs = 2;
+  std::ostringstream log;
+  const auto summary = params::RunLearn(config, log);
+  CHECK(summary.generations_done == 1);
+  const auto task = params::LoadTask(kTinyTask);
+  params::EvaluationJob job;
+  job.seed = 1;
+  job.trials = task.trials;
+  const double all_fallen = params::AllFallenRecord(task, job, "failed", "").fitness;
+  CHECK(all_fallen == Approx((7.0 / 124.1) * -5.0 * 4));
+  core::Database db(config.db_path);
+  auto q = db.Prepare("SELECT status, fitness, attempts FROM learn_candidate");
+  int rows = 0;
+  while (q.Step()) {
+    ++rows;
+    CHECK(q.ColumnText(0) == "failed");
+    CHECK(q.ColumnDouble(1) == all_fallen);
+    CHECK(q.ColumnInt64(2) == 2);
+  }
+  CHECK(rows == task.population);
+  CHECK(log.str().find("scored as falling on every segment") != std::string::npos);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,121 @@
+// Course v1 and the goToTarget course scenario (referee/course.h; DESIGN 6.3).
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "referee/course.h"
+#include "tests/agent/walk_test_params.h"
+
+namespace {
+
+const std::filesystem::path kTinyCourse =
+    std::filesystem::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-course.toml";
+
+}  // namespace
+
+TEST_CASE("course v1: active targets sum to 124.1 s and cover Figure 2's eleven kinds") {
+  const auto course = referee::LoadCourse("course-v1");
+  CHECK(course.label == "course v1");
+  // The paper's Section 6 scales negative rewards by 7/124.1: the active time of the course.
+  CHECK(std::abs(course.ActiveSeconds() - 124.1) < 1e-9);
+  CHECK(course.StopSeconds() > 0);
+  CHECK(course.Trajectories().size() == 11);
+  // Exactly one 7 s walk in each weighted direction (the modified goToTarget task).
+  std::set<referee::WalkDirection> directions;
+  for (const auto& s : course.segments) {
+    if (s.direction == referee::WalkDirection::kNone) continue;
+    CHECK(directions.insert(s.direction).second);
+    CHECK(s.duration_s == 7.0);
+    CHECK_FALSE(s.stop);
+  }
+  CHECK(directions.size() == 3);
+  // The weighted walks point where their names say (start frame: x forward, y left).
+  for (const auto& s : course.segments) {
+    if (s.name == "long-forward") CHECK(s.target_m.x() > 2.0);
+  }
+  // Targets stay well inside the 21 x 14 m field.
+  for (const auto& s : course.segments) {
+    CHECK(std::abs(s.target_m.x()) < 5.0);
+    CHECK(std::abs(s.target_m.y()) < 4.0);
+  }
+}
+
+TEST_CASE("course files are checked strictly") {
+  const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
+  CHECK_NOTHROW(referee::ParseCourse(
+      head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\nx_m = 1.0\ny_m = 0.0\nduration_s = 1.0\n",
+      "ok"));
+  // Unknown key, with a suggestion.
+  CHECK_THROWS_WITH(
+      referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                                  "x_m = 1.0\ny_m = 0.0\nduraton_s = 1.0\n",
+                           "bad"),
+      Catch::Contains("duraton_s") && Catch::Contains("duration_s"));
+  // A stop target has no position.
+  CHECK_THROWS_WITH(referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\n"
+                                                "type = \"stop\"\nx_m = 1.0\nduration_s = 1.0\n",
+                                         "bad"),
+                    Catch::Contains("stop target"));
+  CHECK_THROWS_AS(referee::LoadCourse("course-v2"), core::Error);
+}
+
+TEST_CASE("final's switching rule has hysteresis") {
+  referee::TaskWalkSets sets;
+  sets.go_to_target = walk_test::Initial();
+  CHECK(referee::SwitchSet(sets, referee::TaskSetRole::kGoToTarget, 0.0, 0.1) ==
+        referee::TaskSetRole::kGoToTarget);  // no other sets
+  sets.sprint = walk_test::Initial();
+  sets.positioning = walk_test::Initial();
+  using R = referee::TaskSetRole;
+  CHECK(referee::SwitchSet(sets, R::kGoToTarget, 10.0, std::nullopt) == R::kSprint);
+  CHECK(referee::SwitchSet(sets, R::kGoToTarget, 17.0, std::nullopt) == R::kGoToTarget);
+  CHECK(referee::SwitchSet(sets, R::kSprint, 17.0, std::nullopt) == R::kSprint);
+  CHECK(referee::SwitchSet(sets, R::kSprint, 25.0, std::nullopt) == R::kGoToTarget);
+  CHECK(referee::SwitchSet(sets, R::kSprint, 0.0, 0.7) == R::kPositioning);
+  CHECK(referee::SwitchSet(sets, R::kPositioning, 0.0, 0.85) == R::kPositioning);
+  CHECK(referee::SwitchSet(sets, R::kSprint, 0.0, 0.85) == R::kSprint);
+}
+
+TEST_CASE("the course scenario measures progress toward targets and repeats for its seed") {
+  const auto course = referee::LoadCourseFile(kTinyCourse);
+  referee::TaskWalkSets sets;
+  sets.go_to_target = walk_test::Initial();
+  referee::CourseRunConfig config;
+  config.seed = 11;
+  config.policy = referee::TaskPolicy::kHolonomic;
+  const auto a = referee::RunCourse(course, config, sets);
+  REQUIRE_FALSE(a.physics_failure);
+  REQUIRE(a.segments.size() == course.segments.size());
+  // Walking 1 s toward a target 1 m ahead brings the robot closer, and it does not arrive.
+  CHECK(a.segments[0].d_target_m > 0.0);
+  CHECK_FALSE(a.segments[0].reached);
+  CHECK(a.segments[0].t_taken_s == 1.0);
+  CHECK(a.segments[0].d_moved_m >= a.segments[0].d_target_m - 0.05);
+  CHECK(a.segments.back().stop);
+  CHECK(a.simulated_s == Approx(1.0 + course.ActiveSeconds() + course.StopSeconds()));
+  const auto b = referee::RunCourse(course, config, sets);
+  for (size_t i = 0; i < a.segments.size(); ++i) {
+    CHECK(a.segments[i].d_target_m == b.segments[i].d_target_m);
+    CHECK(a.segments[i].d_moved_m == b.segments[i].d_moved_m);
+    CHECK(a.segments[i].fell == b.segments[i].fell);
+  }
+  config.seed = 12;  // another start-pose jitter: another outcome
+  const auto c = referee::RunCourse(course, config, sets);
+  CHECK(c.segments[0].d_target_m != a.segments[0].d_target_m);
+}
+
+TEST_CASE("a course that never ran scores every segment as a fall") {
+  const auto course = referee::LoadCourseFile(kTinyCourse);
+  const auto segments = referee::AllFallenSegments(course);
+  REQUIRE(segments.size() == course.segments.size());
+  for (const auto& s : segments) {
+    CHECK(s.fell);
+    CHECK(s.d_target_m == 0.0);
+    CHECK(s.d_moved_m == 0.0);
+    CHECK(s.t_taken_s == s.duration_s);
+  }
+}
