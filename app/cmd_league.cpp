@@ -19,6 +19,7 @@
 #include "league/runner.h"
 #include "league/standings.h"
 #include "league/store.h"
+#include "params/agent_def.h"
 #include "reports/league_report.h"
 
 namespace app {
@@ -108,10 +109,31 @@ void Play(league::LeagueStore& store, const LeagueOptions& o) {
   PrintTables(store);
   if (summary.counts.failed > 0) {
     throw core::RuntimeError(
-        "{} game(s) failed for infrastructure reasons after {} attempts each (listed above); "
-        "`holowalk league resume --db {}` plays them again",
+        "{} game(s) failed (listed above: crashes, hangs and bad records were tried {} times; "
+        "a worker that refused its command line, once); `holowalk league resume --db {}` plays "
+        "them again",
         summary.counts.failed, run.max_attempts, store.path());
   }
+}
+
+// With holowalk itself as the worker, every agent must load (its file and its parameter sets)
+// before a single game is scheduled; a stand-in worker knows its own agents.
+void CheckAgentsPlayable(const league::LeagueConfig& config, const core::Document& doc) {
+  std::vector<std::string> problems;
+  for (const auto& name : config.agents) {
+    try {
+      params::LoadAgentDefinition(name);
+    } catch (const core::Error& e) {
+      problems.push_back(fmt::format("agent \"{}\": {}", name, e.what()));
+    }
+  }
+  if (problems.empty()) return;
+  const core::DocumentEntry* entry = doc.Find("agents");
+  std::string message = fmt::format("{}: `agents`: {} of {} agents cannot play:",
+                                    entry ? entry->origin : doc.source(), problems.size(),
+                                    config.agents.size());
+  for (const auto& p : problems) message += "\n  " + p;
+  throw core::Error(core::ErrorKind::kUsage, message);
 }
 
 void RunNew(const LeagueOptions& o) {
@@ -125,6 +147,7 @@ void RunNew(const LeagueOptions& o) {
   if (o.seed) doc.Set("seed", core::FieldValue(static_cast<int64_t>(*o.seed)), "--seed");
   if (o.worker) doc.Set("worker", core::FieldValue(*o.worker), "--worker");
   const league::LeagueConfig config = league::LoadLeagueConfig(doc);
+  if (config.worker.empty()) CheckAgentsPlayable(config, doc);
   league::LeagueStore store = league::LeagueStore::Create(o.db, config, VersionString());
   Play(store, o);
 }

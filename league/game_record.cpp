@@ -1,5 +1,7 @@
 #include "league/game_record.h"
 
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -105,12 +107,29 @@ GameRecord ParseGameRecord(std::string_view text) {
   return r;
 }
 
+namespace {
+
+// The worker reports an agent's own name: the league's name for it may differ in case (agent
+// names are looked up case-insensitively) or be a path to its file.
+bool SameAgent(const std::string& reported, const std::string& asked) {
+  if (asked.find('/') != std::string::npos || asked.ends_with(".toml")) return true;
+  if (reported.size() != asked.size()) return false;
+  for (std::size_t i = 0; i < asked.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(reported[i])) !=
+        std::tolower(static_cast<unsigned char>(asked[i])))
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::string RecordMismatch(const GameRecord& record, const std::string& left,
                            const std::string& right, std::uint64_t seed, double half_seconds,
                            const std::string& profile) {
-  if (record.left.agent != left)
+  if (!SameAgent(record.left.agent, left))
     return fmt::format("left agent is \"{}\", asked for \"{}\"", record.left.agent, left);
-  if (record.right.agent != right)
+  if (!SameAgent(record.right.agent, right))
     return fmt::format("right agent is \"{}\", asked for \"{}\"", record.right.agent, right);
   if (record.seed != seed) return fmt::format("seed is {}, asked for {}", record.seed, seed);
   if (record.half_seconds != half_seconds)

@@ -82,96 +82,64 @@ class Session {
                         info_.config.name, before.scheduled, to_play.size(),
                         core::WorkerPool(PoolConfig(1)).jobs(), store_.path());
 
-    // Games whose worker exited 0 with an unusable record are infrastructure failures the pool
-    // cannot see; they are played again in further rounds until their attempts run out.
-    struct Pending {
-      ScheduledGame game;
-      int attempts_used = 0;
-      std::vector<std::string> failures;
-    };
-    std::vector<Pending> pending;
+    // A record that does not parse or answers another game is an infrastructure failure: the
+    // pool's record_problem hook rejects it, so the pool retries it like a crash.
+    std::map<std::uint64_t, const ScheduledGame*> by_tag;
+    std::vector<core::WorkerJob> jobs;
     for (const auto& g : to_play) {
-      Pending p{g, 0, {}};
+      core::WorkerJob job;
+      job.argv = GameArgv(options_.worker, g, info_.config);
+      job.deadline_s = options_.game_deadline_s;
+      job.tag = static_cast<std::uint64_t>(g.game_id);
+      by_tag[job.tag] = &g;
+      jobs.push_back(std::move(job));
+    }
+    core::WorkerPoolConfig pool_config = PoolConfig(options_.max_attempts);
+    pool_config.record_problem = [&](const core::WorkerJob& job, std::string_view record) {
+      return RecordProblem(*by_tag.at(job.tag), record);
+    };
+    core::WorkerPool pool(pool_config);
+    const core::PoolSummary ps = pool.Run(jobs, [&](const core::JobResult& jr) {
+      const ScheduledGame& game = *by_tag.at(jr.tag);
+      std::vector<std::string> failures;
       // A game failed in an earlier session starts afresh with its earlier attempts noted.
-      if (const auto& row = rows_[row_index_.at(g.game_id)]; row.result) {
-        p.failures.push_back(fmt::format("earlier session: {}", row.result->error));
-      }
-      pending.push_back(std::move(p));
-    }
-    while (!pending.empty() && !Stopped()) {
-      // One pool run per number of attempts left (usually a single group).
-      std::map<int, std::vector<Pending>> groups;
-      for (auto& p : pending) groups[options_.max_attempts - p.attempts_used].push_back(std::move(p));
-      pending.clear();
-      for (auto& [left, group] : groups) {
-        if (Stopped()) {
-          summary_.cancelled += static_cast<std::int64_t>(group.size());
-          continue;
-        }
-        std::vector<core::WorkerJob> jobs;
-        for (const auto& p : group) {
-          core::WorkerJob job;
-          job.argv = GameArgv(options_.worker, p.game, info_.config);
-          job.deadline_s = options_.game_deadline_s;
-          job.tag = static_cast<std::uint64_t>(p.game.game_id);
-          jobs.push_back(std::move(job));
-        }
-        core::WorkerPool pool(PoolConfig(left));
-        const core::PoolSummary ps = pool.Run(jobs, [&](const core::JobResult& jr) {
-          Pending& p = group[jr.index];
-          const int attempts = p.attempts_used + jr.attempts;
-          std::vector<std::string> failures = p.failures;
-          failures.insert(failures.end(), jr.failures.begin(), jr.failures.end());
-          switch (jr.status) {
-            case core::JobStatus::kCancelled:
-              ++summary_.cancelled;
-              return;
-            case core::JobStatus::kFailed:
-              if (!jr.stderr_tail.empty())
-                failures.push_back(fmt::format("stderr: {}", LastLine(jr.stderr_tail)));
-              Store(Failed(p.game, attempts, failures, jr.record, jr.wall_s));
-              return;
-            case core::JobStatus::kPhysicsFailure:
-            case core::JobStatus::kOk:
-              break;
+      if (const auto& row = rows_[row_index_.at(game.game_id)]; row.result)
+        failures.push_back(fmt::format("earlier session: {}", row.result->error));
+      failures.insert(failures.end(), jr.failures.begin(), jr.failures.end());
+      switch (jr.status) {
+        case core::JobStatus::kCancelled:
+          ++summary_.cancelled;
+          return;
+        case core::JobStatus::kFailed:
+          if (!jr.stderr_tail.empty())
+            failures.push_back(fmt::format("stderr: {}", LastLine(jr.stderr_tail)));
+          Store(Failed(game, jr.attempts, failures, jr.record, jr.wall_s));
+          return;
+        case core::JobStatus::kPhysicsFailure:
+          if (!RecordProblem(game, jr.record).empty()) {
+            // Exit status 3 without a usable record: still a physics failure, final.
+            GameResult r = Failed(game, jr.attempts, failures, jr.record, jr.wall_s);
+            r.status = kStatusAborted;
+            r.error = fmt::format("worker exited with the physics status {}: {}",
+                                  core::kWorkerExitPhysics, LastLine(jr.stderr_tail));
+            Store(r);
+            return;
           }
-          try {
-            const GameRecord rec = ParseGameRecord(jr.record);
-            const std::string mismatch =
-                RecordMismatch(rec, p.game.left, p.game.right, p.game.seed,
-                               info_.config.half_seconds, info_.config.profile);
-            if (!mismatch.empty()) throw core::Error(core::ErrorKind::kInfrastructure,
-                                                     "record does not answer the game: " + mismatch);
-            Store(FromRecord(p.game, rec, jr.record, attempts, failures));
-          } catch (const core::Error& e) {
-            if (jr.status == core::JobStatus::kPhysicsFailure) {
-              // Exit status 3 without a usable record: still a physics failure, final.
-              GameResult r = Failed(p.game, attempts, failures, jr.record, jr.wall_s);
-              r.status = kStatusAborted;
-              r.error = fmt::format("worker exited with the physics status {}: {}",
-                                    core::kWorkerExitPhysics, LastLine(jr.stderr_tail));
-              Store(r);
-              return;
-            }
-            failures.push_back(fmt::format("attempt {}: {}", attempts, e.what()));
-            if (attempts < options_.max_attempts && !Stopped()) {
-              pending.push_back(Pending{p.game, attempts, std::move(failures)});
-            } else {
-              Store(Failed(p.game, attempts, failures, jr.record, jr.wall_s));
-            }
-          }
-        });
-        summary_.cancelled += ps.not_started;
-        if (ps.stopped) summary_.interrupted = true;
+          break;
+        case core::JobStatus::kOk:
+          break;
       }
-    }
+      Store(FromRecord(game, ParseGameRecord(jr.record), jr.record, jr.attempts, failures));
+    });
+    summary_.cancelled += ps.not_started;
+    if (ps.stopped) summary_.interrupted = true;
     if (Stopped()) {
       summary_.interrupted = true;
-      summary_.cancelled += static_cast<std::int64_t>(pending.size());
     }
-    progress.Print();
+    // The printer prints by itself when the last game is stored.
+    if (summary_.interrupted || to_play.empty()) progress.Print();
     summary_.counts = store_.Counts();
-    if (options_.standings_every > 0)
+    if (options_.standings_every > 0 && (stored_ == 0 || stored_ % options_.standings_every != 0))
       log_ << StandingsLine(AgentRecords(rows_, info_.config.agents), summary_.counts.finished())
            << "\n";
     progress_ = nullptr;
@@ -180,6 +148,19 @@ class Session {
 
  private:
   bool Stopped() const { return options_.stop && options_.stop->load(); }
+
+  // Empty when `record` is a valid record answering `game`, else why it is not.
+  std::string RecordProblem(const ScheduledGame& game, std::string_view record) const {
+    try {
+      const GameRecord rec = ParseGameRecord(std::string(record));
+      const std::string mismatch = RecordMismatch(rec, game.left, game.right, game.seed,
+                                                  info_.config.half_seconds, info_.config.profile);
+      if (!mismatch.empty()) return "record does not answer the game: " + mismatch;
+      return {};
+    } catch (const core::Error& e) {
+      return e.what();
+    }
+  }
 
   core::WorkerPoolConfig PoolConfig(int max_attempts) const {
     core::WorkerPoolConfig c;

@@ -26,8 +26,8 @@ std::vector<Pairing> MakePairings(const LeagueConfig& config) {
   }
   if (config.self_play) {
     // Both games of a self-play pair with one seed would be identical, so self-play plays
-    // games_per_pairing single games on distinct seeds.
-    for (const auto& agent : agents) add(agent, agent, config.games_per_pairing);
+    // games_per_pairing single games on distinct seeds, two per round like the other pairings.
+    for (const auto& agent : agents) add(agent, agent, pairs);
   }
   return pairings;
 }
@@ -49,17 +49,21 @@ std::vector<ScheduledGame> MakeSchedule(const LeagueConfig& config) {
   for (int k = 0; k < max_pairs; ++k) {
     for (const auto& p : pairings) {
       if (k >= p.pairs) continue;
-      const std::uint64_t seed = PairSeed(config.seed, p.a, p.b, k);
-      const int sides = p.self_play() ? 1 : 2;
-      for (int g = 0; g < sides; ++g) {
+      for (int g = 0; g < 2; ++g) {
         ScheduledGame game;
         game.game_id = static_cast<std::int64_t>(games.size());
         game.pairing = p.index;
-        game.pair_index = k;
-        game.game_in_pair = g;
+        if (p.self_play()) {
+          // Two single games on seeds of their own: pair indices 2k and 2k + 1.
+          game.pair_index = 2 * k + g;
+          game.game_in_pair = 0;
+        } else {
+          game.pair_index = k;
+          game.game_in_pair = g;
+        }
         game.left = g == 0 ? p.a : p.b;
         game.right = g == 0 ? p.b : p.a;
-        game.seed = seed;
+        game.seed = PairSeed(config.seed, p.a, p.b, game.pair_index);
         games.push_back(std::move(game));
       }
     }

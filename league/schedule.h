@@ -22,7 +22,8 @@ struct Pairing {
   int index = 0;
   std::string a;  ///< first agent (plays left in the first game of each pair)
   std::string b;  ///< second agent; equal to `a` for a self-play pairing
-  int pairs = 0;  ///< side-swapped pairs (self-play: single games, one per seed)
+  int pairs = 0;  ///< rounds of two games: side-swapped pairs (self-play: two single games
+                  ///< on distinct seeds, pair indices 2k and 2k + 1)
   bool self_play() const { return a == b; }
 };
 

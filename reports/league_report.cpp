@@ -133,8 +133,9 @@ std::vector<Table> CrossTables(const CrossTable& t, const std::string& name) {
     for (const auto& g : t.failed)
       items.push_back(fmt::format("{} after {} attempts", GameLabel(g), g.result->attempts));
     table.notes.push_back(fmt::format(
-        "Failed games (infrastructure, after retries; not in the statistics; `league resume` "
-        "plays them again): {}: {}.",
+        "Failed games (infrastructure: crash, hang or bad record after retries, or a worker that "
+        "refused its command line; not in the statistics; `league resume` plays them again): "
+        "{}: {}.",
         t.failed.size(), core::Join(items, "; ")));
   }
   if (t.not_played > 0) table.notes.push_back(fmt::format("Not played yet: {} games.", t.not_played));

@@ -1,8 +1,7 @@
-// GCC 12 at -O3 reports a false -Wrestrict inside std::string assignment (GCC bug 105329).
-#pragma GCC diagnostic ignored "-Wrestrict"
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
 
 #include "core/error.h"
@@ -128,4 +127,16 @@ TEST_CASE("a flag override is named as the origin of its error") {
   } catch (const core::Error& e) {
     CHECK_THAT(e.what(), Catch::Contains("--games-per-pairing: `games_per_pairing` = 7"));
   }
+}
+
+TEST_CASE("every shipped league file loads") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(HOLOWALK_SOURCE_DIR) + "/leagues")) {
+    if (entry.path().extension() != ".toml") continue;
+    INFO(entry.path());
+    const auto c = league::LoadLeagueConfigFile(entry.path().string());
+    CHECK(league::CheckLeagueConfig(c).empty());
+    ++files;
+  }
+  CHECK(files >= 3);
 }

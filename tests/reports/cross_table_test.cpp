@@ -1,5 +1,3 @@
-// GCC 12 at -O3 reports a false -Wrestrict inside std::string assignment (GCC bug 105329).
-#pragma GCC diagnostic ignored "-Wrestrict"
 
 #include <catch2/catch.hpp>
 
