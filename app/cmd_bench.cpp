@@ -119,7 +119,7 @@ void RunPhysicsBench(const PhysicsBenchOptions& o) {
 }
 
 void AddBench(CLI::App& root) {
-  auto* bench = root.add_subcommand("bench", "Timing benches (physics; game and learn to come)");
+  auto* bench = root.add_subcommand("bench", "Timing benches: physics, game, learn (ratios against the faithful profile in the same run)");
   bench->require_subcommand(1);
 
   static PhysicsBenchOptions options;
