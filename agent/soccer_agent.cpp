@@ -4,7 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "agent/walk/trajectories.h"
+#include "agent/kinematics/body_model.h"
+#include "agent/nao_model.h"
 #include "core/error.h"
 
 namespace agent {
@@ -83,14 +84,33 @@ const walk::WalkParams& SoccerAgent::Set(behavior::SetRole role) const {
   return set ? *set : walker_.config().walk;
 }
 
-world_model::Odometry SoccerAgent::LastCycleOdometry() const {
-  // The walk engine's nominal body velocity of the step in force (DESIGN 6.2's model) over one
-  // cycle; the world model replaces the turn by the gyro's.
-  const WalkerStatus& status = walker_.status();
-  if (status.mode != WalkerMode::kWalking) return {};
-  const walk::StepSize v = walk::NominalVelocity(walker_.config().walk, status.step);
-  const double dt = walker_.config().dt_s;
-  return {v.x_mm * 1e-3 * dt, v.y_mm * 1e-3 * dt, 0.0};
+world_model::Odometry SoccerAgent::StanceOdometry(const Percept& percept) {
+  const double left = percept.left_foot ? percept.left_foot->force_n.z() : 0.0;
+  const double right = percept.right_foot ? percept.right_foot->force_n.z() : 0.0;
+  const WalkerMode mode = walker_.status().mode;
+  if ((left <= 1.0 && right <= 1.0) ||
+      (mode != WalkerMode::kWalking && mode != WalkerMode::kStanding)) {
+    stance_foot_ = -1;
+    return {};
+  }
+  const int foot = left >= right ? 0 : 1;
+  JointArray<double> rad{};
+  for (int j = 0; j < kNumJoints; ++j) rad[j] = percept.joint_deg[j] * kDegToRad;
+  const kinematics::BodyMotions motions = kinematics::ForwardBodies(rad);
+  const Body body = foot == 0 ? Body::kLFoot : Body::kRFoot;
+  const Eigen::Vector3d centre = motions[static_cast<size_t>(body)] * Spec(body).centre_m;
+  const Eigen::Vector2d position = ConstructionToRobot(centre).head<2>();
+  world_model::Odometry odometry;
+  // A walking torso moves well under 5 cm a cycle; more means the stance guess was wrong.
+  constexpr double kMaxStepM = 0.05;
+  if (foot == stance_foot_ && (stance_position_m_ - position).norm() < kMaxStepM) {
+    const Eigen::Vector2d moved = stance_position_m_ - position;
+    odometry.forward_m = moved.x();
+    odometry.left_m = moved.y();
+  }
+  stance_foot_ = foot;
+  stance_position_m_ = position;
+  return odometry;
 }
 
 void SoccerAgent::ControlHead(const Percept& percept, const world_model::WorldState& state,
@@ -115,15 +135,25 @@ void SoccerAgent::ControlHead(const Percept& percept, const world_model::WorldSt
 }
 
 Action SoccerAgent::Think(const Percept& percept) {
-  const world_model::WorldState& state = world_.Update(percept, LastCycleOdometry());
-  const behavior::BehaviorView view = ViewFromWorldState(state);
+  const world_model::WorldState& state = world_.Update(percept, StanceOdometry(percept));
+  behavior::BehaviorView view = ViewFromWorldState(state);
+  // Lying or getting up is the walker's business: its state, not the world model's flag.
+  const WalkerMode walker_mode = walker_.status().mode;
+  view.fallen = walker_mode == WalkerMode::kFallen || walker_mode == WalkerMode::kGettingUp ||
+                walker_mode == WalkerMode::kSettling;
   decision_ = behavior_.Decide(view);
   if (decision_.set != set_in_use_ && config_.sets[RoleIndex(decision_.set)]) {
     walker_.SetParams(*config_.sets[RoleIndex(decision_.set)]);
     set_in_use_ = decision_.set;
   }
   if (decision_.stand) {
-    walker_.Stand();
+    // From a walk: step in place (the engine slows the step down) and let the walker stand
+    // after its cool-down; an abrupt switch to the stand posture topples fast sets.
+    if (walker_mode == WalkerMode::kWalking && !decision_.beam) {
+      walker_.SetCommand(WalkCommand{});
+    } else {
+      walker_.Stand();
+    }
   } else {
     walker_.SetTarget(decision_.target);
   }

@@ -66,7 +66,10 @@ class SoccerAgent : public Agent {
 
  private:
   const walk::WalkParams& Set(behavior::SetRole role) const;
-  world_model::Odometry LastCycleOdometry() const;
+  /// The torso's motion over the last cycle from the stance foot's kinematics (the foot with the
+  /// larger ground force stays put; the torso moved by minus its displacement in the torso
+  /// frame). Zero while no foot is loaded or the stance foot changed.
+  world_model::Odometry StanceOdometry(const Percept& percept);
   void ControlHead(const Percept& percept, const world_model::WorldState& state, Action& action) const;
 
   SoccerAgentConfig config_;
@@ -75,6 +78,8 @@ class SoccerAgent : public Agent {
   Walker walker_;
   behavior::SetRole set_in_use_;
   behavior::Decision decision_;
+  int stance_foot_ = -1;  ///< 0 left, 1 right, -1 none
+  Eigen::Vector2d stance_position_m_ = Eigen::Vector2d::Zero();  ///< robot frame, torso-fixed
 };
 
 }  // namespace agent

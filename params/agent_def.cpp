@@ -66,7 +66,9 @@ std::filesystem::path ResolveSet(const std::string& reference, const std::string
   for (const auto& dir : search) {
     const auto candidate = dir / (reference + ".toml");
     if (std::filesystem::is_regular_file(candidate)) return candidate;
-    tried.push_back(candidate.lexically_normal().string());
+    const std::string shown = std::filesystem::weakly_canonical(candidate).string();
+    if (std::find(tried.begin(), tried.end(), shown) != tried.end()) continue;
+    tried.push_back(shown);
     for (auto& n : ListSets(dir)) known.push_back(std::move(n));
   }
   std::sort(known.begin(), known.end());

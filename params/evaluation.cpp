@@ -1,10 +1,10 @@
 #include "params/evaluation.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/random.h"
@@ -34,7 +34,9 @@ std::vector<std::string> SegmentNames(const Task& task) {
     case TaskScenario::kCourse:
       for (const auto& s : task.course->segments) names.push_back(s.name);
       break;
-    case TaskScenario::kSprint: names.push_back("sprint"); break;
+    case TaskScenario::kSprint:
+      names.push_back("sprint");
+      break;
     case TaskScenario::kDriveBall:
       for (int k = 0; k < task.poses; ++k) names.push_back(fmt::format("pose-{}", k + 1));
       break;
@@ -77,8 +79,8 @@ void Aggregate(const Task& task, const std::vector<ScoredTrial>& trials, Evaluat
     }
     if (t.physics_failure) ++r.physics_failures;
     r.simulated_s += t.simulated_s;
-    r.per_trial.push_back({t.seed, t.rewards.fitness, t.physics_failure, t.error,
-                           t.rewards.segment_rewards});
+    r.per_trial.push_back(
+        {t.seed, t.rewards.fitness, t.physics_failure, t.error, t.rewards.segment_rewards});
   }
   r.rewards.directional.forward_m = sum.directional.forward_m / n;
   r.rewards.directional.backward_m = sum.directional.backward_m / n;
@@ -104,7 +106,9 @@ ScoredTrial AllFallenTrial(const Task& task, uint64_t seed, const RewardWeights&
     case TaskScenario::kCourse:
       t.rewards = ScoreCourse(referee::AllFallenSegments(*task.course), task.reward, weights);
       break;
-    case TaskScenario::kSprint: t.rewards = ScoreSegments({0.0}, {true}); break;
+    case TaskScenario::kSprint:
+      t.rewards = ScoreSegments({0.0}, {true});
+      break;
     case TaskScenario::kDriveBall:
       t.rewards = ScoreSegments(std::vector<double>(static_cast<size_t>(task.poses), -kFallPenalty),
                                 std::vector<bool>(static_cast<size_t>(task.poses), true));
@@ -164,8 +168,8 @@ EvaluationJob JobFromJson(const json& j) {
   EvaluationJob job;
   try {
     if (!j.is_object()) throw core::UsageError("the job must be a JSON object");
-    static const std::vector<std::string> kKeys = {"task",    "task_hash", "values",  "set",
-                                                   "seed",    "trials",    "profile", "weights",
+    static const std::vector<std::string> kKeys = {"task",       "task_hash", "values",  "set",
+                                                   "seed",       "trials",    "profile", "weights",
                                                    "generation", "index"};
     for (const auto& [key, value] : j.items()) {
       if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
@@ -178,8 +182,7 @@ EvaluationJob JobFromJson(const json& j) {
     if (j.contains("values")) {
       job.values.emplace();
       for (const auto& [key, value] : j.at("values").items()) {
-        if (!value.is_number())
-          throw core::UsageError("job `values.{}` is not a number", key);
+        if (!value.is_number()) throw core::UsageError("job `values.{}` is not a number", key);
         (*job.values)[key] = value.get<double>();
       }
     }

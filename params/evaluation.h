@@ -34,11 +34,10 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "params/task.h"
 #include "referee/physics_profile.h"
@@ -69,15 +68,15 @@ struct EvaluationRecord {
   uint64_t seed = 0;
   std::vector<uint64_t> seeds;  ///< per trial
   int trials = 0;
-  std::string status = "ok";    ///< ok | invalid | failed
-  std::string problem;          ///< why invalid or failed
+  std::string status = "ok";  ///< ok | invalid | failed
+  std::string problem;        ///< why invalid or failed
   double fitness = 0;
-  CandidateRewards rewards;     ///< trial means (modified reward's terms; zero otherwise)
+  CandidateRewards rewards;  ///< trial means (modified reward's terms; zero otherwise)
   RewardWeights weights;
   std::vector<std::string> segments;
   std::vector<int> falls_per_segment;
-  int falls = 0;                ///< fallen segments over all trials
-  int physics_failures = 0;     ///< trials cut short by a physics failure
+  int falls = 0;             ///< fallen segments over all trials
+  int physics_failures = 0;  ///< trials cut short by a physics failure
   struct Trial {
     uint64_t seed = 0;
     double fitness = 0;

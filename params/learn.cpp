@@ -1,16 +1,16 @@
 #include "params/learn.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -79,8 +79,10 @@ double SimulatedSecondsPerTrial(const Task& task) {
   switch (task.scenario) {
     case TaskScenario::kCourse:
       return 1.0 + task.course->ActiveSeconds() + task.course->StopSeconds();
-    case TaskScenario::kSprint: return 1.0 + task.seconds;
-    case TaskScenario::kDriveBall: return task.seconds * task.poses;
+    case TaskScenario::kSprint:
+      return 1.0 + task.seconds;
+    case TaskScenario::kDriveBall:
+      return task.seconds * task.poses;
   }
   return 0;
 }
@@ -126,9 +128,9 @@ std::string Provenance(core::Database& db) {
       "build {}. The agent was given ground truth (its true pose and the ball's) during the "
       "task, as UT Austin Villa's optimisation did (DESIGN 6.3).",
       q.ColumnText(0), q.ColumnText(11), q.ColumnText(1).empty() ? "none" : q.ColumnText(1),
-      q.ColumnUint64(2), q.ColumnInt64(3), g.ColumnInt64(0) + 1, q.ColumnInt64(4),
-      q.ColumnInt64(5), g.ColumnInt64(1), g.ColumnDouble(2), g.ColumnInt64(3) + 1,
-      q.ColumnText(8), q.ColumnText(9), q.ColumnText(10), q.ColumnText(7), q.ColumnText(6));
+      q.ColumnUint64(2), q.ColumnInt64(3), g.ColumnInt64(0) + 1, q.ColumnInt64(4), q.ColumnInt64(5),
+      g.ColumnInt64(1), g.ColumnDouble(2), g.ColumnInt64(3) + 1, q.ColumnText(8), q.ColumnText(9),
+      q.ColumnText(10), q.ColumnText(7), q.ColumnText(6));
 }
 
 }  // namespace
@@ -154,7 +156,8 @@ Task ResolveTask(const LearnConfig& config) {
     task.generations = *config.generations;
   }
   if (config.trials) {
-    if (*config.trials < 1) throw core::UsageError("--trials {} must be at least 1", *config.trials);
+    if (*config.trials < 1)
+      throw core::UsageError("--trials {} must be at least 1", *config.trials);
     task.trials = *config.trials;
   }
   if (config.seed) task.seed = *config.seed;
@@ -173,9 +176,10 @@ CmaesConfig CmaesConfigFor(const Task& task, const agent::walk::WalkParams& star
     c.lower_bounds.push_back(p.lo);
     c.upper_bounds.push_back(p.hi);
     if (c.initial_mean[i] < p.lo || c.initial_mean[i] > p.hi)
-      problems.push_back(fmt::format("`{}` = {} in the start set {} is outside the task's bounds "
-                                     "[{}, {}]",
-                                     p.key, c.initial_mean[i], task.start_set, p.lo, p.hi));
+      problems.push_back(
+          fmt::format("`{}` = {} in the start set {} is outside the task's bounds "
+                      "[{}, {}]",
+                      p.key, c.initial_mean[i], task.start_set, p.lo, p.hi));
   }
   if (!problems.empty())
     throw core::UsageError("task {}: {}", task.origin, core::Join(problems, "; "));
@@ -185,9 +189,9 @@ CmaesConfig CmaesConfigFor(const Task& task, const agent::walk::WalkParams& star
 }
 
 uint64_t CandidateSeed(uint64_t run_seed, int generation, int index) {
-  return core::DeriveSeed(
-      core::DeriveSeed(core::DeriveSeed(run_seed, "learn/candidates"), static_cast<uint64_t>(generation)),
-      static_cast<uint64_t>(index));
+  return core::DeriveSeed(core::DeriveSeed(core::DeriveSeed(run_seed, "learn/candidates"),
+                                           static_cast<uint64_t>(generation)),
+                          static_cast<uint64_t>(index));
 }
 
 LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
@@ -195,6 +199,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   const Task task = ResolveTask(config);
   const ParameterSet start = LoadParameterSet(task.start_set);
   const CmaesConfig cmaes_config = CmaesConfigFor(task, start.walk);
+  TaskSets(task, start.walk);  // the fixed sets must load here, not fail in every worker
   const std::string keys_text = core::Join(task.Keys(), ",");
   const std::string profile_name(referee::ProfileName(config.profile));
   const std::string weighting_name(RewardWeightingName(task.weighting));
@@ -354,14 +359,19 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
       const auto& job = jobs[result.index];
       if (result.status == core::JobStatus::kOk) {
         records[result.index] = RecordFromJson(json::parse(result.record));
+      } else if (result.status == core::JobStatus::kFailed && result.exit_code == 2) {
+        // A usage error in a worker is the run's configuration, not this candidate: stop.
+        throw core::UsageError("learn: the worker refused candidate {} of generation {}: {}",
+                               result.index, g + 1, result.stderr_tail);
       } else if (result.status != core::JobStatus::kCancelled) {
         ++failed;
-        const std::string why =
-            result.failures.empty() ? std::string(core::JobStatusName(result.status))
+        const std::string why = result.failures.empty()
+                                    ? std::string(core::JobStatusName(result.status))
                                     : core::Join(result.failures, "; ");
-        log << fmt::format("learn: generation {} candidate {} failed ({}); scored as falling on "
-                           "every segment\n",
-                           g + 1, result.index, why);
+        log << fmt::format(
+            "learn: generation {} candidate {} failed ({}); scored as falling on "
+            "every segment\n",
+            g + 1, result.index, why);
         if (!result.stderr_tail.empty()) log << "  worker stderr: " << result.stderr_tail << "\n";
         records[result.index] = AllFallenRecord(task, job, "failed", why);
       }
@@ -426,8 +436,8 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
           "values_json, record) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
       for (size_t i = 0; i < records.size(); ++i) {
         const auto& r = records[i];
-        insert.BindAll(g, static_cast<int64_t>(i), jobs[i].seed, r.status, fitnesses[i],
-                       r.fitness, r.rewards.directional.forward_m, r.rewards.directional.backward_m,
+        insert.BindAll(g, static_cast<int64_t>(i), jobs[i].seed, r.status, fitnesses[i], r.fitness,
+                       r.rewards.directional.forward_m, r.rewards.directional.backward_m,
                        r.rewards.directional.sideways_m, r.rewards.negative, r.falls,
                        r.physics_failures, attempts[i], json(*jobs[i].values).dump(),
                        RecordToJson(r).dump());
@@ -441,8 +451,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
         "learn: generation {}/{}: best {:.4g}, mean {:.4g}, best so far {:.4g} (generation {}), "
         "sigma {:.3g}{}{}{}, {:.1f} s\n",
         g + 1, task.generations, best, mean, cmaes.best_fitness(), cmaes.best_generation() + 1,
-        cmaes.sigma(),
-        update ? fmt::format(", next weights {}", update->next) : std::string(),
+        cmaes.sigma(), update ? fmt::format(", next weights {}", update->next) : std::string(),
         failed ? fmt::format(", {} failed", failed) : std::string(),
         invalid ? fmt::format(", {} invalid", invalid) : std::string(), wall_s);
     if (config.kill_after_generations && g + 1 == *config.kill_after_generations) {
@@ -457,10 +466,10 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     }
   }
   fill_best();
-  log << fmt::format("learn: done: {} generations, {} evaluations, best fitness {:.6g} "
-                     "(generation {})\n",
-                     cmaes.generation(), cmaes.evaluations(), cmaes.best_fitness(),
-                     cmaes.best_generation() + 1);
+  log << fmt::format(
+      "learn: done: {} generations, {} evaluations, best fitness {:.6g} "
+      "(generation {})\n",
+      cmaes.generation(), cmaes.evaluations(), cmaes.best_fitness(), cmaes.best_generation() + 1);
   if (!config.out_path.empty()) WriteBestSet(config.db_path, config.out_path);
   return summary;
 }

@@ -1,14 +1,14 @@
 #include "params/task.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
-#include <utility>
 #include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
+#include <utility>
 
 #include "core/error.h"
 #include "core/fields.h"
@@ -91,9 +91,12 @@ std::vector<std::string> Task::Keys() const {
 
 int Task::SegmentsPerTrial() const {
   switch (scenario) {
-    case TaskScenario::kCourse: return course ? static_cast<int>(course->segments.size()) : 0;
-    case TaskScenario::kSprint: return 1;
-    case TaskScenario::kDriveBall: return poses;
+    case TaskScenario::kCourse:
+      return course ? static_cast<int>(course->segments.size()) : 0;
+    case TaskScenario::kSprint:
+      return 1;
+    case TaskScenario::kDriveBall:
+      return poses;
   }
   return 0;
 }
@@ -118,7 +121,8 @@ Task ParseTask(std::string_view text, const std::string& source) {
                            kScenarios);
   });
   attempt([&] {
-    task.reward = ByName("reward", doc.GetString("task.reward"), Origin(doc, "task.reward"), kRules);
+    task.reward =
+        ByName("reward", doc.GetString("task.reward"), Origin(doc, "task.reward"), kRules);
   });
   attempt([&] { task.policy = referee::TaskPolicyByName(doc.GetString("task.policy")); });
   attempt([&] {
@@ -129,7 +133,8 @@ Task ParseTask(std::string_view text, const std::string& source) {
     attempt([&] {
       const int64_t v = doc.GetInt(key);
       if (v < 1 || v > 1000000)
-        throw core::UsageError("{}: `{}` = {} must be a positive integer", Origin(doc, key), key, v);
+        throw core::UsageError("{}: `{}` = {} must be a positive integer", Origin(doc, key), key,
+                               v);
       out = static_cast<int>(v);
     });
   };
@@ -201,7 +206,8 @@ Task ParseTask(std::string_view text, const std::string& source) {
   if (task.fixed.count(learned))
     problems.push_back(fmt::format("[fixed] names `{}`, the role this task learns", learned));
   if (task.scenario == TaskScenario::kSprint && !task.fixed.empty())
-    problems.push_back("a sprint task learns one set in isolation (paper 5.2); it takes no [fixed]");
+    problems.push_back(
+        "a sprint task learns one set in isolation (paper 5.2); it takes no [fixed]");
   if (task.scenario != TaskScenario::kSprint && task.role != referee::TaskSetRole::kGoToTarget &&
       !task.fixed.count("goToTarget"))
     problems.push_back("learning a sprint or positioning set needs [fixed] goToTarget");
@@ -226,8 +232,8 @@ Task ParseTask(std::string_view text, const std::string& source) {
       problems.push_back(fmt::format("optimise.keys: `{}` is listed twice", key));
       continue;
     }
-    for (const auto* derived : {"fraction_in_air", "fraction_moving", "step_change_y",
-                                "step_change_turn"}) {
+    for (const auto* derived :
+         {"fraction_in_air", "fraction_moving", "step_change_y", "step_change_turn"}) {
       if (key == derived)
         problems.push_back(fmt::format(
             "optimise.keys: `{}` is derived (DESIGN 6.4: f_a = 1 - 2 f_g, f_m = 1 - 2 f_s, delta "
@@ -241,20 +247,19 @@ Task ParseTask(std::string_view text, const std::string& source) {
     attempt([&] { p.hi = doc.GetDouble(prefix + "hi"); });
     attempt([&] { p.step = doc.GetDouble(prefix + "step"); });
     if (!(p.lo < p.hi) || !std::isfinite(p.lo) || !std::isfinite(p.hi))
-      problems.push_back(fmt::format("[optimise.{}] needs finite lo < hi (lo = {}, hi = {})", key,
-                                     p.lo, p.hi));
+      problems.push_back(
+          fmt::format("[optimise.{}] needs finite lo < hi (lo = {}, hi = {})", key, p.lo, p.hi));
     if (!(p.step > 0) || !std::isfinite(p.step))
       problems.push_back(fmt::format("[optimise.{}] `step` = {} must be positive", key, p.step));
     task.parameters.push_back(p);
   }
   if (keys.empty()) problems.push_back("optimise.keys is empty; nothing to learn");
 
-  std::vector<std::string> known = {"task.name",   "task.description", "task.scenario",
-                                    "task.course", "task.reward",      "task.rewards",
-                                    "task.policy", "task.role",        "task.start",
-                                    "task.trials", "task.population",  "task.generations",
-                                    "task.seed",   "task.seconds",     "task.poses",
-                                    "optimise.keys"};
+  std::vector<std::string> known = {
+      "task.name",   "task.description", "task.scenario",   "task.course",
+      "task.reward", "task.rewards",     "task.policy",     "task.role",
+      "task.start",  "task.trials",      "task.population", "task.generations",
+      "task.seed",   "task.seconds",     "task.poses",      "optimise.keys"};
   for (const auto& k : walk_keys)
     for (const auto* f : {".lo", ".hi", ".step"}) known.push_back("optimise." + k + f);
   try {
@@ -321,9 +326,7 @@ double TargetReward(double d_target_m, double t_total_s, double t_taken_s, bool 
   return d_target_m * t_total_s / t_taken_s - (fell ? kFallPenalty : 0.0);
 }
 
-double StopReward(double d_moved_m, bool fell) {
-  return -d_moved_m - (fell ? kFallPenalty : 0.0);
-}
+double StopReward(double d_moved_m, bool fell) { return -d_moved_m - (fell ? kFallPenalty : 0.0); }
 
 TrialRewards ScoreCourse(const std::vector<referee::SegmentMeasurement>& segments, RewardRule rule,
                          const RewardWeights& weights) {
@@ -339,12 +342,20 @@ TrialRewards ScoreCourse(const std::vector<referee::SegmentMeasurement>& segment
     total += reward;
     // The modified task: positive terms of the three weighted walks; every fall penalty and
     // every stop target's -d_moved are negative rewards (params/reward_weights.h).
-    const double positive = s.stop ? 0.0 : TargetReward(s.d_target_m, s.duration_s, s.t_taken_s, false);
+    const double positive =
+        s.stop ? 0.0 : TargetReward(s.d_target_m, s.duration_s, s.t_taken_s, false);
     switch (s.direction) {
-      case referee::WalkDirection::kForward: out.modified.directional.forward_m = positive; break;
-      case referee::WalkDirection::kBackward: out.modified.directional.backward_m = positive; break;
-      case referee::WalkDirection::kSideways: out.modified.directional.sideways_m = positive; break;
-      case referee::WalkDirection::kNone: break;
+      case referee::WalkDirection::kForward:
+        out.modified.directional.forward_m = positive;
+        break;
+      case referee::WalkDirection::kBackward:
+        out.modified.directional.backward_m = positive;
+        break;
+      case referee::WalkDirection::kSideways:
+        out.modified.directional.sideways_m = positive;
+        break;
+      case referee::WalkDirection::kNone:
+        break;
     }
     if (s.fell) out.modified.negative -= kFallPenalty;
     if (s.stop) out.modified.negative -= s.d_moved_m;

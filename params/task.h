@@ -14,8 +14,9 @@
 //                                # | distance (sprint) | ball-progress (driveBallToGoal2)
 //   rewards = "static"           # modified only: static | dynamic | dynamic-average
 //   policy = "turn-toward"       # holonomic | turn-toward (DESIGN 5)
-//   role = "goToTarget"          # the role the learned set plays: goToTarget | sprint | positioning
-//   start = "initial"            # the parameter set CMA-ES starts from (and the fixed values
+//   role = "goToTarget"          # the role the learned set plays: goToTarget | sprint |
+//   positioning start = "initial"            # the parameter set CMA-ES starts from (and the fixed
+//   values
 //                                # of every parameter not optimised)
 //   trials = 1                   # trials per candidate (each from its own seed)
 //   population = 40              # CMA-ES lambda
@@ -89,8 +90,8 @@ struct Task {
   RewardWeighting weighting = RewardWeighting::kStatic;
   referee::TaskPolicy policy = referee::TaskPolicy::kTurnToward;
   referee::TaskSetRole role = referee::TaskSetRole::kGoToTarget;
-  std::string start_set;                       ///< name or path
-  std::map<std::string, std::string> fixed;    ///< role name -> set name or path
+  std::string start_set;                     ///< name or path
+  std::map<std::string, std::string> fixed;  ///< role name -> set name or path
   int trials = 1;
   int population = 40;
   int generations = 100;
@@ -133,8 +134,8 @@ double StopReward(double d_moved_m, bool fell);
 
 /// A trial's (or a candidate's, averaged) rewards.
 struct TrialRewards {
-  double fitness = 0;             ///< what CMA-ES is told (for modified: with the given weights)
-  CandidateRewards modified;      ///< directional positive terms and unscaled negative sum
+  double fitness = 0;         ///< what CMA-ES is told (for modified: with the given weights)
+  CandidateRewards modified;  ///< directional positive terms and unscaled negative sum
   std::vector<double> segment_rewards;  ///< per segment, unweighted (Eq. 1 / 2, or per pose)
   std::vector<bool> segment_fell;
 };

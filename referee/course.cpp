@@ -1,5 +1,8 @@
 #include "referee/course.h"
 
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,9 +11,6 @@
 #include <numbers>
 #include <set>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -28,8 +28,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 double WrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 const std::vector<std::string>& SegmentKeys() {
-  static const std::vector<std::string> keys = {"name",  "trajectory", "type",     "x_m",
-                                                "y_m",   "duration_s", "direction"};
+  static const std::vector<std::string> keys = {"name", "trajectory", "type",     "x_m",
+                                                "y_m",  "duration_s", "direction"};
   return keys;
 }
 
@@ -37,10 +37,14 @@ const std::vector<std::string>& SegmentKeys() {
 
 std::string_view WalkDirectionName(WalkDirection direction) {
   switch (direction) {
-    case WalkDirection::kForward: return "forward";
-    case WalkDirection::kBackward: return "backward";
-    case WalkDirection::kSideways: return "sideways";
-    case WalkDirection::kNone: break;
+    case WalkDirection::kForward:
+      return "forward";
+    case WalkDirection::kBackward:
+      return "backward";
+    case WalkDirection::kSideways:
+      return "sideways";
+    case WalkDirection::kNone:
+      break;
   }
   return "";
 }
@@ -137,12 +141,12 @@ Course ParseCourse(std::string_view text, const std::string& source) {
       if (type == "stop") {
         segment.stop = true;
       } else if (type != "active") {
-        problems.push_back(
-            fmt::format("{}: `type` = \"{}\"; accepted: active, stop", where, type));
+        problems.push_back(fmt::format("{}: `type` = \"{}\"; accepted: active, stop", where, type));
       }
       const auto duration = (*table)["duration_s"].value<double>();
       if (!duration || !(*duration > 0) || !std::isfinite(*duration)) {
-        problems.push_back(fmt::format("{}: `duration_s` must be a positive number of seconds", where));
+        problems.push_back(
+            fmt::format("{}: `duration_s` must be a positive number of seconds", where));
       } else {
         segment.duration_s = *duration;
       }
@@ -150,12 +154,14 @@ Course ParseCourse(std::string_view text, const std::string& source) {
       const auto y = (*table)["y_m"].value<double>();
       if (!segment.stop) {
         if (!x || !y || !std::isfinite(*x) || !std::isfinite(*y)) {
-          problems.push_back(fmt::format("{}: an active target needs numbers `x_m` and `y_m`", where));
+          problems.push_back(
+              fmt::format("{}: an active target needs numbers `x_m` and `y_m`", where));
         } else {
           segment.target_m = Eigen::Vector2d(*x, *y);
         }
       } else if (x || y) {
-        problems.push_back(fmt::format("{}: a stop target has no position (remove x_m, y_m)", where));
+        problems.push_back(
+            fmt::format("{}: a stop target has no position (remove x_m, y_m)", where));
       }
       const std::string direction = (*table)["direction"].value_or(std::string());
       if (direction == "forward") {
@@ -173,12 +179,13 @@ Course ParseCourse(std::string_view text, const std::string& source) {
       course.segments.push_back(std::move(segment));
     }
   }
-  for (const auto d : {WalkDirection::kForward, WalkDirection::kBackward, WalkDirection::kSideways}) {
+  for (const auto d :
+       {WalkDirection::kForward, WalkDirection::kBackward, WalkDirection::kSideways}) {
     const auto n = std::count_if(course.segments.begin(), course.segments.end(),
                                  [&](const CourseSegment& s) { return s.direction == d; });
     if (n > 1)
-      problems.push_back(fmt::format("{} segments are marked direction = \"{}\"; at most one is",
-                                     n, WalkDirectionName(d)));
+      problems.push_back(fmt::format("{} segments are marked direction = \"{}\"; at most one is", n,
+                                     WalkDirectionName(d)));
   }
   if (!problems.empty())
     throw core::UsageError("course {}:\n  {}", source, core::Join(problems, "\n  "));
@@ -273,8 +280,8 @@ agent::Action TaskMover::Think(const agent::Percept& percept) {
       std::optional<double> ball_distance;
       if (percept.truth->ball_position_m)
         ball_distance = (percept.truth->ball_position_m->head<2>() - self).norm();
-      const TaskSetRole role = SwitchSet(sets_, role_, distance > 1e-3 ? bearing_deg : 0.0,
-                                         ball_distance);
+      const TaskSetRole role =
+          SwitchSet(sets_, role_, distance > 1e-3 ? bearing_deg : 0.0, ball_distance);
       if (role != role_) {
         walker_.SetParams(SetFor(sets_, role));
         role_ = role;
@@ -373,7 +380,9 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
     last_xy = xy;
     return std::pair<bool, double>(began, moved);
   };
-  auto torso_xy = [&] { return sim.world().Readings(robot).torso_pose.translation().head<2>().eval(); };
+  auto torso_xy = [&] {
+    return sim.world().Readings(robot).torso_pose.translation().head<2>().eval();
+  };
 
   size_t current = 0;
   try {

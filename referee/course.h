@@ -33,6 +33,7 @@
 // on. A physics failure (NaN, explosion) ends the run: the remaining segments are marked
 // `aborted` and `fell` (scored as falls, DESIGN 6.4).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -40,8 +41,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "agent/walk/walk_params.h"
 #include "agent/walker.h"
@@ -156,7 +155,7 @@ class TaskMover : public agent::Agent {
 struct CourseRunConfig {
   FieldModel field = Field2011();
   PhysicsProfileKind profile = PhysicsProfileKind::kFast;
-  uint64_t seed = 0;                 ///< this trial's seed (jitter and every other stream)
+  uint64_t seed = 0;  ///< this trial's seed (jitter and every other stream)
   TaskPolicy policy = TaskPolicy::kHolonomic;
   double stand_s = 1.0;              ///< standing before the first segment
   double reach_radius_m = 0.2;       ///< a target is reached within this (DESIGN 6.3)
@@ -169,13 +168,13 @@ struct SegmentMeasurement {
   std::string name;
   bool stop = false;
   WalkDirection direction = WalkDirection::kNone;
-  double duration_s = 0;   ///< t_total
-  double d_target_m = 0;   ///< active: decrease of the distance to the target while active
-  double t_taken_s = 0;    ///< active: time to reach it, or t_total if not reached
+  double duration_s = 0;  ///< t_total
+  double d_target_m = 0;  ///< active: decrease of the distance to the target while active
+  double t_taken_s = 0;   ///< active: time to reach it, or t_total if not reached
   bool reached = false;
-  bool fell = false;       ///< the robot fell (world's test) during the segment
-  double d_moved_m = 0;    ///< the torso's path length on the ground during the segment
-  bool aborted = false;    ///< not run (or cut short) because of a physics failure
+  bool fell = false;     ///< the robot fell (world's test) during the segment
+  double d_moved_m = 0;  ///< the torso's path length on the ground during the segment
+  bool aborted = false;  ///< not run (or cut short) because of a physics failure
 };
 
 struct CourseRunResult {

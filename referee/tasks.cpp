@@ -46,10 +46,10 @@ Eigen::Vector3d DriveBallStartPose(const DriveBallConfig& config) {
 
 TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen::Vector2d& ball_m,
                      const Eigen::Vector2d& goal_m) {
-  constexpr double kBehindM = 0.22;       // torso centre behind the ball's centre when aligned
+  constexpr double kBehindM = 0.22;  // torso centre behind the ball's centre when aligned
   constexpr double kAlignedLateralM = 0.07;
   constexpr double kAlignedHeadingRad = 20.0 * kPi / 180.0;
-  constexpr double kSideStepM = 0.4;      // how wide to go round a ball the robot is in front of
+  constexpr double kSideStepM = 0.4;  // how wide to go round a ball the robot is in front of
   TaskGoal goal;
   goal.kind = TaskGoal::Kind::kGoTo;
   Eigen::Vector2d dir = goal_m - ball_m;
@@ -57,7 +57,7 @@ TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen:
   dir.normalize();
   const Eigen::Vector2d normal(-dir.y(), dir.x());
   const Eigen::Vector2d offset = self_m - ball_m;
-  const double along = offset.dot(dir);       // < 0: behind the ball
+  const double along = offset.dot(dir);  // < 0: behind the ball
   const double lateral = offset.dot(normal);
   const double goal_heading = std::atan2(dir.y(), dir.x());
   const double heading_error = std::remainder(yaw_rad - goal_heading, 2.0 * kPi);

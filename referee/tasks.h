@@ -15,10 +15,9 @@
 // measurement is the ball's progress: the decrease of its distance to the goal centre, and the
 // falls. A physics failure ends the run, which then counts as fallen with no progress.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "referee/course.h"
 #include "referee/field_model.h"
@@ -50,10 +49,10 @@ SprintResult RunSprint(const SprintConfig& config, const agent::walk::WalkParams
 struct DriveBallConfig {
   FieldModel field = Field2011();
   PhysicsProfileKind profile = PhysicsProfileKind::kFast;
-  uint64_t seed = 0;           ///< the pose's seed: start pose and every stream of the run
+  uint64_t seed = 0;  ///< the pose's seed: start pose and every stream of the run
   TaskPolicy policy = TaskPolicy::kTurnToward;
-  double seconds = 15.0;       ///< paper 5.3
-  double min_distance_m = 0.5; ///< robot-ball start distance range (DESIGN 6.3)
+  double seconds = 15.0;        ///< paper 5.3
+  double min_distance_m = 0.5;  ///< robot-ball start distance range (DESIGN 6.3)
   double max_distance_m = 2.0;
 };
 

@@ -118,6 +118,15 @@ Decision Behavior::Decide(const BehaviorView& view) {
     decision.stand = true;
     return decision;
   }
+  const BehaviorParams& p = config_.params;
+  relocalising_ = relocalising_ ? view.self_confidence < p.relocalised_confidence
+                                : view.self_confidence < p.lost_confidence;
+  if (relocalising_) {
+    decision.stand = true;
+    decision.relocalising = true;
+    was_on_ball_ = false;
+    return decision;
+  }
   return Play(view);
 }
 

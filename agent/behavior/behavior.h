@@ -39,6 +39,11 @@ struct BehaviorParams {
   double ball_lost_s = 4.0;          ///< ball older than this: search for it
   double restart_clearance_m = 1.6;  ///< distance kept from the ball at the opponents' restarts
   double spot_face_ball_m = 0.5;     ///< supporters face the ball within this of their spot
+  /// Localisation confidence below this: stand still (the head keeps scanning) until it is back
+  /// above `relocalised_confidence`. Off (0) by default: stopping and restarting toppled the
+  /// fast set more often than a poor pose estimate hurt.
+  double lost_confidence = 0.0;
+  double relocalised_confidence = 0.4;
 };
 
 struct BehaviorConfig {
@@ -55,6 +60,7 @@ struct Decision {
   Role role = Role::kSupporter;
   std::optional<DribblePhase> dribble;  ///< when dribbling
   bool searching = false;         ///< ball lost: turning to find it
+  bool relocalising = false;      ///< standing still until the own pose is known again
 };
 
 /// Whether the team on `side` takes the restart of `mode` (kick-off, kick-in, corner, goal kick,
@@ -84,6 +90,7 @@ class Behavior {
   DribblePhase dribble_ = DribblePhase::kApproach;
   SetRole set_ = SetRole::kWalk;
   std::optional<PlayMode> beamed_in_;  ///< the beam mode a beam was sent in
+  bool relocalising_ = false;
 };
 
 }  // namespace agent::behavior

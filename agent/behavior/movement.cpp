@@ -1,5 +1,6 @@
 #include "agent/behavior/movement.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -21,8 +22,23 @@ double BearingDeg(const Pose& self, const Eigen::Vector2d& point_m) {
   return std::atan2(r.y(), r.x()) / kDegToRad;
 }
 
+namespace {
+TargetCommand GoToUnclamped(const MovementParams& params, MovementPolicy policy, const Pose& self,
+                            const MoveGoal& goal);
+}  // namespace
+
 TargetCommand GoTo(const MovementParams& params, MovementPolicy policy, const Pose& self,
                    const MoveGoal& goal) {
+  TargetCommand command = GoToUnclamped(params, policy, self, goal);
+  if (command.heading_deg)
+    command.heading_deg = std::clamp(*command.heading_deg, -params.max_heading_error_deg,
+                                     params.max_heading_error_deg);
+  return command;
+}
+
+namespace {
+TargetCommand GoToUnclamped(const MovementParams& params, MovementPolicy policy, const Pose& self,
+                            const MoveGoal& goal) {
   TargetCommand command;
   const Eigen::Vector2d relative = ToRobot(self, goal.target_m);
   const double distance = relative.norm();
@@ -49,5 +65,6 @@ TargetCommand GoTo(const MovementParams& params, MovementPolicy policy, const Po
   }
   return command;
 }
+}  // namespace
 
 }  // namespace agent::behavior

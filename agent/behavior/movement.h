@@ -26,6 +26,9 @@ struct MovementParams {
   double straight_radius_m = 1.0;  ///< turn-toward: no turning within this distance (DESIGN 5)
   double arrive_radius_m = 0.12;   ///< at the target: only the final orientation is corrected
   double slow_radius_m = 0.4;      ///< the walker slows down within this distance
+  /// The heading error passed to the walker is clamped to this (the walker turns by half the
+  /// error per step): turning at the fast sets' full turn while walking topples them.
+  double max_heading_error_deg = 30.0;
 };
 
 struct MoveGoal {

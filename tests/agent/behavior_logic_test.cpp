@@ -91,7 +91,7 @@ TEST_CASE("formation: kick-off beams in the own half, the kicker at the ball for
   CHECK(KickOffPose(field, 2, true).position_m.norm() < 0.5);
   // Supporter spots: on the field, out of the own penalty area, in the own half at kick-offs.
   for (Role r : kSupportPriority) {
-    for (const Eigen::Vector2d ball : {Eigen::Vector2d(-9.0, 2.5), Eigen::Vector2d(9.5, -6.0),
+    for (const Eigen::Vector2d& ball : {Eigen::Vector2d(-9.0, 2.5), Eigen::Vector2d(9.5, -6.0),
                                        Eigen::Vector2d(0.0, 0.0)}) {
       const Eigen::Vector2d s = RoleSpot(field, r, ball, false);
       CAPTURE(RoleName(r), ball);
@@ -171,7 +171,8 @@ TEST_CASE("dribble: aligned behind the ball, walk through it toward the goal", "
 
 TEST_CASE("movement: turn-toward turns toward the target until 1 m, holonomic keeps its heading",
           "[behavior]") {
-  const MovementParams params;
+  MovementParams params;
+  params.max_heading_error_deg = 180.0;  // unclamped: the policies' own headings
   const Pose self{{0.0, 0.0}, 0.0};
   MoveGoal goal;
   goal.target_m = {0.0, 3.0};  // 90 deg to the left, 3 m away
@@ -196,6 +197,11 @@ TEST_CASE("movement: turn-toward turns toward the target until 1 m, holonomic ke
   const auto there = GoTo(params, MovementPolicy::kTurnToward, self, goal);
   REQUIRE(there.heading_deg);
   CHECK(std::abs(*there.heading_deg) == Approx(180.0));
+  // By default the heading error handed to the walker is clamped (fast sets topple otherwise).
+  goal.target_m = {0.0, 3.0};
+  const auto clamped = GoTo(MovementParams{}, MovementPolicy::kTurnToward, self, goal);
+  REQUIRE(clamped.heading_deg);
+  CHECK(*clamped.heading_deg == Approx(MovementParams{}.max_heading_error_deg));
   // The target is given in the robot frame.
   const auto rotated = GoTo(params, MovementPolicy::kHolonomic, Pose{{1.0, 1.0}, kPi / 2},
                             MoveGoal{{1.0, 3.0}, std::nullopt, std::nullopt, false});

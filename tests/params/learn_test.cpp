@@ -1,9 +1,13 @@
 // `holowalk learn` (params/learn.h): checkpoints, resume after SIGKILL, finished runs, and
 // infrastructure-failure scoring. Uses the tiny test task (3.5 s course, 4 x 3).
 
+#include "params/learn.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,22 +15,20 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
-
 #include "core/error.h"
 #include "core/sqlite.h"
 #include "params/evaluation.h"
-#include "params/learn.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTinyTask = (fs::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-task.toml").string();
+const std::string kTinyTask =
+    (fs::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-task.toml").string();
 
 fs::path TempDir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() /
-                   ("holowalk-learn-" + std::to_string(::getpid()) + "-" + name);
+  const auto dir =
+      fs::temp_directory_path() / ("holowalk-learn-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -62,7 +64,8 @@ Stored Read(const fs::path& path) {
   options.read_only = true;
   core::Database db(path.string(), options);
   Stored s;
-  auto g = db.Prepare("SELECT cmaes_state, next_fw, next_bw, next_sw FROM learn_generation ORDER BY generation");
+  auto g = db.Prepare(
+      "SELECT cmaes_state, next_fw, next_bw, next_sw FROM learn_generation ORDER BY generation");
   while (g.Step()) {
     s.states.push_back(g.ColumnText(0));
     s.weights.push_back(std::to_string(g.ColumnDouble(1)) + std::to_string(g.ColumnDouble(2)) +
@@ -112,6 +115,36 @@ TEST_CASE("an interrupted learn resumes and ends exactly as an uninterrupted one
   const std::string walk = WalkSection(dir / "whole.db.toml");
   CHECK_FALSE(walk.empty());
   CHECK(walk == WalkSection(dir / "split.db.toml"));
+
+  // Every stored candidate re-runs from its recorded values and seed to the same fitness, in
+  // this process (the worker computed it in another one), and the learner's fitness (weights
+  // applied by ScoreGeneration) equals the worker's record.
+  {
+    core::DatabaseOptions options;
+    options.read_only = true;
+    core::Database db((dir / "whole.db").string(), options);
+    const auto task = params::LoadTask(kTinyTask);
+    auto q = db.Prepare(
+        "SELECT c.seed, c.values_json, c.fitness, c.record_fitness, g.weights_fw, g.weights_bw, "
+        "g.weights_sw FROM learn_candidate c JOIN learn_generation g USING (generation) WHERE "
+        "c.generation = 2");
+    int rows = 0;
+    while (q.Step()) {
+      ++rows;
+      params::EvaluationJob job;
+      job.task = kTinyTask;
+      job.seed = q.ColumnUint64(0);
+      job.trials = task.trials;
+      job.values.emplace();
+      const auto values = nlohmann::json::parse(q.ColumnText(1));
+      for (const auto& [key, value] : values.items())
+        (*job.values)[key] = value.get<double>();
+      job.weights = params::RewardWeights{q.ColumnDouble(4), q.ColumnDouble(5), q.ColumnDouble(6)};
+      CHECK(q.ColumnDouble(2) == q.ColumnDouble(3));
+      CHECK(params::Evaluate(task, job).fitness == q.ColumnDouble(2));
+    }
+    CHECK(rows == 4);
+  }
 
   // A finished run says so and changes nothing.
   const Run again = Learn(dir, "whole.db");

@@ -1,23 +1,24 @@
 // Task files, the reward arithmetic of Equations 1 and 2, and candidate evaluation
 // (params/task.h, params/evaluation.h; DESIGN 6.3-6.4).
 
-#include <cmath>
-#include <filesystem>
+#include "params/task.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
 
 #include "core/error.h"
 #include "params/evaluation.h"
 #include "params/parameter_set.h"
-#include "params/task.h"
 
 namespace {
 
 const std::string kTinyTask =
     (std::filesystem::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-task.toml").string();
 
-referee::SegmentMeasurement Active(double d_target, double t_total, double t_taken, bool fell,
-                                   referee::WalkDirection direction = referee::WalkDirection::kNone) {
+referee::SegmentMeasurement Active(
+    double d_target, double t_total, double t_taken, bool fell,
+    referee::WalkDirection direction = referee::WalkDirection::kNone) {
   referee::SegmentMeasurement m;
   m.d_target_m = d_target;
   m.duration_s = t_total;
@@ -58,15 +59,15 @@ TEST_CASE("Equations 1 and 2 on hand-computed numbers") {
 TEST_CASE("scoring a course: every segment (goToTarget) and the modified task (Section 6)") {
   using D = referee::WalkDirection;
   const std::vector<referee::SegmentMeasurement> segments = {
-      Active(2.0, 7.0, 3.5, false, D::kForward),  // +4
-      Active(1.0, 7.0, 7.0, true, D::kBackward),  // 1 - 5 = -4
-      Active(0.5, 7.0, 7.0, false, D::kSideways), // 0.5
-      Active(0.8, 2.0, 1.0, false),               // 1.6
-      Stop(0.2, false),                           // -0.2
-      Stop(0.4, true),                            // -5.4
+      Active(2.0, 7.0, 3.5, false, D::kForward),   // +4
+      Active(1.0, 7.0, 7.0, true, D::kBackward),   // 1 - 5 = -4
+      Active(0.5, 7.0, 7.0, false, D::kSideways),  // 0.5
+      Active(0.8, 2.0, 1.0, false),                // 1.6
+      Stop(0.2, false),                            // -0.2
+      Stop(0.4, true),                             // -5.4
   };
-  const auto course = params::ScoreCourse(segments, params::RewardRule::kCourse,
-                                          params::InitialRewardWeights());
+  const auto course =
+      params::ScoreCourse(segments, params::RewardRule::kCourse, params::InitialRewardWeights());
   CHECK(course.fitness == Approx(4.0 - 4.0 + 0.5 + 1.6 - 0.2 - 5.4));
   REQUIRE(course.segment_rewards.size() == 6);
   CHECK(course.segment_rewards[1] == Approx(-4.0));
@@ -100,11 +101,12 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
   CHECK(go.start_set == "initial");
   CHECK(params::LoadTask("sprint").start_set == "goToTarget");
   CHECK(params::LoadTask("positioning").poses >= 1);
-  CHECK(params::LoadTask("dynamicAvgRewards").weighting == params::RewardWeighting::kDynamicAverage);
+  CHECK(params::LoadTask("dynamicAvgRewards").weighting ==
+        params::RewardWeighting::kDynamicAverage);
   CHECK(params::LoadTask("faceForward").policy == referee::TaskPolicy::kTurnToward);
   CHECK(params::LoadTask("staticRewards").policy == referee::TaskPolicy::kHolonomic);
-  CHECK_THROWS_WITH(params::LoadTask("gotoTargt"), Catch::Contains("goToTarget") ||
-                                                      Catch::Contains("gototarget"));
+  CHECK_THROWS_WITH(params::LoadTask("gotoTargt"),
+                    Catch::Contains("goToTarget") || Catch::Contains("gototarget"));
 }
 
 TEST_CASE("task files are checked strictly") {
@@ -149,7 +151,8 @@ TEST_CASE("re-running a candidate with its recorded seed reproduces its fitness 
   const auto task = params::LoadTask(kTinyTask);
   params::EvaluationJob job;
   job.task = kTinyTask;
-  job.values = params::NamedValues(task, params::CandidateVector(task, params::LoadParameterSet("initial").walk));
+  job.values = params::NamedValues(
+      task, params::CandidateVector(task, params::LoadParameterSet("initial").walk));
   job.seed = 424242;
   job.trials = 2;
   job.weights = params::RewardWeights{0.2, 0.5, 0.3};

@@ -1,13 +1,13 @@
 // Course v1 and the goToTarget course scenario (referee/course.h; DESIGN 6.3).
 
+#include "referee/course.h"
+
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
-#include <catch2/catch.hpp>
-
 #include "core/error.h"
-#include "referee/course.h"
 #include "tests/agent/walk_test_params.h"
 
 namespace {
@@ -46,15 +46,15 @@ TEST_CASE("course v1: active targets sum to 124.1 s and cover Figure 2's eleven 
 
 TEST_CASE("course files are checked strictly") {
   const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
-  CHECK_NOTHROW(referee::ParseCourse(
-      head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\nx_m = 1.0\ny_m = 0.0\nduration_s = 1.0\n",
-      "ok"));
+  CHECK_NOTHROW(referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = "
+                                            "\"active\"\nx_m = 1.0\ny_m = 0.0\nduration_s = 1.0\n",
+                                     "ok"));
   // Unknown key, with a suggestion.
-  CHECK_THROWS_WITH(
-      referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\n"
-                                  "x_m = 1.0\ny_m = 0.0\nduraton_s = 1.0\n",
-                           "bad"),
-      Catch::Contains("duraton_s") && Catch::Contains("duration_s"));
+  CHECK_THROWS_WITH(referee::ParseCourse(
+                        head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                               "x_m = 1.0\ny_m = 0.0\nduraton_s = 1.0\n",
+                        "bad"),
+                    Catch::Contains("duraton_s") && Catch::Contains("duration_s"));
   // A stop target has no position.
   CHECK_THROWS_WITH(referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\n"
                                                 "type = \"stop\"\nx_m = 1.0\nduration_s = 1.0\n",

@@ -89,18 +89,3 @@ TEST_CASE("trace a short game", "[.trace]") {
              result.error);
 }
 
-TEST_CASE("debug walker target", "[.dbg]") {
-  agent::Walker w(walk_test::Initial());
-  agent::Percept p;
-  p.accel_m_s2 = Eigen::Vector3d(0, 0, 9.81);
-  w.Stand();
-  w.Think(p);
-  agent::TargetCommand t;
-  t.x_m = 1.3;
-  t.heading_deg = -1;
-  w.SetTarget(t);
-  for (int i = 0; i < 3; ++i) {
-    w.Think(p);
-    fmt::print("mode {} step {} {}\n", agent::WalkerModeName(w.status().mode), w.status().step.x_mm, agent::StepTowardTarget(w.config().walk, t).x_mm);
-  }
-}

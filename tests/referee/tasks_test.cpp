@@ -1,10 +1,10 @@
 // The sprint and driveBallToGoal2 scenarios (referee/tasks.h; DESIGN 6.3).
 
-#include <cmath>
+#include "referee/tasks.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
-#include "referee/tasks.h"
 #include "tests/agent/walk_test_params.h"
 
 TEST_CASE("driveBallToGoal2 start poses lie 0.5-2.0 m from the ball, all around it") {
@@ -53,7 +53,8 @@ TEST_CASE("a sprint from a stop moves the robot forward and repeats for its seed
   CHECK(a.distance_m == b.distance_m);
 }
 
-TEST_CASE("a driveBallToGoal2 run repeats for its seed and uses the positioning set near the ball") {
+TEST_CASE(
+    "a driveBallToGoal2 run repeats for its seed and uses the positioning set near the ball") {
   referee::DriveBallConfig config;
   config.seed = 3;
   config.seconds = 3.0;  // shortened for CI

@@ -1,0 +1,111 @@
+// holowalk learn: CMA-ES on a learning task through worker processes, with SQLite checkpoints
+// and resume (DESIGN 6.3-6.4, 7, 9; params/learn.h).
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "params/learn.h"
+#include "referee/physics_profile.h"
+
+namespace app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void OnSignal(int) { g_stop.store(true); }
+
+struct LearnOptions {
+  std::string task;
+  std::string rewards;
+  std::optional<int> population;
+  std::optional<int> generations;
+  std::optional<int> trials;
+  std::optional<uint64_t> seed;
+  std::string start;
+  std::string profile = "fast";
+  std::string db = "holowalk-learn.db";
+  std::string out;
+  int jobs = 0;
+  double deadline_s = 0;
+  int attempts = 3;
+};
+
+void RunLearnCommand(const LearnOptions& o) {
+  params::LearnConfig config;
+  config.task = o.task;
+  if (!o.rewards.empty())
+    config.weighting =
+        params::ParseRewardWeighting(o.rewards == "dynamic-avg" ? "dynamic-average" : o.rewards);
+  config.population = o.population;
+  config.generations = o.generations;
+  config.trials = o.trials;
+  config.seed = o.seed;
+  if (!o.start.empty()) config.start = o.start;
+  config.profile = referee::ProfileByName(o.profile);
+  config.db_path = o.db;
+  config.out_path = o.out;
+  if (o.jobs < 0) throw core::UsageError("--jobs {} must be 0 (all cores) or positive", o.jobs);
+  config.jobs = o.jobs;
+  if (o.deadline_s < 0) throw core::UsageError("--deadline {} must not be negative", o.deadline_s);
+  config.deadline_s = o.deadline_s;
+  if (o.attempts < 1) throw core::UsageError("--attempts {} must be at least 1", o.attempts);
+  config.max_attempts = o.attempts;
+  // The worker is this very executable (resolved now, so a rebuilt binary mid-run is noticed
+  // by the task hash checks rather than silently mixed).
+  config.worker_argv = {std::filesystem::read_symlink("/proc/self/exe").string(), "evaluate"};
+  config.build = VersionString();
+  config.stop = &g_stop;
+  if (const char* kill = std::getenv("HOLOWALK_TEST_KILL_AFTER_GENERATIONS"))
+    config.kill_after_generations = std::atoi(kill);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const auto summary = params::RunLearn(config, std::cerr);
+  if (summary.interrupted)
+    throw core::RuntimeError("learn interrupted; run the same command to resume");
+  fmt::print(
+      "{{\"generations\": {}, \"evaluations\": {}, \"best_fitness\": {}, "
+      "\"best_generation\": {}, \"finished_before\": {}}}\n",
+      summary.generations_done, summary.evaluations, summary.best_fitness,
+      summary.best_generation + 1, summary.already_finished ? "true" : "false");
+}
+
+void AddLearn(CLI::App& root) {
+  static LearnOptions o;
+  auto* cmd = root.add_subcommand(
+      "learn", "Learn a walk parameter set with CMA-ES on a task (checkpointed; resumable)");
+  cmd->add_option("--task", o.task, "Task name (params/tasks) or file")->required();
+  cmd->add_option("--rewards", o.rewards,
+                  "Reward weighting of the modified goToTarget task: static, dynamic, dynamic-avg");
+  cmd->add_option("--population", o.population, "CMA-ES population (overrides the task)");
+  cmd->add_option("--generations", o.generations, "Generations (overrides the task)");
+  cmd->add_option("--trials", o.trials, "Trials per candidate (overrides the task)");
+  cmd->add_option("--seed", o.seed, "Run seed (overrides the task)");
+  cmd->add_option("--start", o.start, "Starting parameter set (overrides the task)");
+  cmd->add_option("--profile", o.profile, "Physics profile: fast or faithful")
+      ->capture_default_str();
+  cmd->add_option("--db", o.db, "Checkpoint store (SQLite); the same --db resumes")
+      ->capture_default_str();
+  cmd->add_option("--out", o.out, "Write the best set as a parameter-set file");
+  cmd->add_option("--jobs", o.jobs, "Concurrent evaluations (0: the number of cores)")
+      ->capture_default_str();
+  cmd->add_option("--deadline", o.deadline_s,
+                  "Seconds per evaluation attempt (0: from the simulated time)");
+  cmd->add_option("--attempts", o.attempts, "Attempts per evaluation for infrastructure failures")
+      ->capture_default_str();
+  cmd->callback([] { RunLearnCommand(o); });
+}
+
+}  // namespace
+
+static CommandRegistrar registrar(/*order=*/30, AddLearn);
+
+}  // namespace app
