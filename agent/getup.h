@@ -6,11 +6,14 @@
 // their shape follows the usual one for the 3D-league Nao (front: push the chest up with the
 // arms, tuck the legs under, push back over the feet, squat, stand; back: prop up on the arms
 // behind the back, tuck the legs, bring the weight forward over the feet, squat, stand).
-// Status against holowalk's world (fast profile, robot pushed over with 40 N for 0.3 s):
-// the front get-up (found by a keyframe search) brings the torso upright (0.35 m, up axis
-// 0.98) but the robot then topples backward about 1 s later while holding the crouch; the back
-// get-up is a hand-made sequence that does not get the robot up yet. Both need a world test
-// and tuning (a search over the keyframes, several fall states, both profiles).
+// Status in holowalk's world (referee/push_recovery.h: walking on `initial`, pushed over with
+// 35-45 N for 0.3 s at a random step phase and heading, seeds 5000-5019): the front get-up
+// stands the robot again (torso above 0.3 m, up axis above 0.8, 1 s) in 20/20 trials in both
+// profiles, ~2.3 s (fast) / ~2.9 s (faithful) after the push; the back get-up (it sits up, then
+// squats over the feet) in 20/20 in both, ~3.9 s / ~4.4 s; side falls (back get-up) in 40/40
+// (fast) and 39/40 (faithful). A failed get-up is retried: the walker sees the robot still
+// fallen and starts over.
+// Both were tuned by keyframe search in the world over several fall states and both profiles.
 
 #include <span>
 #include <string_view>

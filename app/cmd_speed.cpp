@@ -1,6 +1,9 @@
 // holowalk speed: directional walking speeds (DESIGN 6.2, 9; the paper's Table 2).
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -16,6 +19,9 @@
 #include "core/progress.h"
 #include "core/random.h"
 #include "core/stats.h"
+#include "agent/behavior/set_switching.h"
+#include "core/text.h"
+#include "params/agent_def.h"
 #include "params/parameter_set.h"
 #include "referee/speed_run.h"
 
@@ -78,10 +84,80 @@ std::string DirectionLabel(double deg, bool turn) {
   return fmt::format("{:g} deg", deg);
 }
 
+// What walks in a speed run: a parameter set, or an agent whose switching rule picks a set per
+// direction (DESIGN 6.2: the rule is applied to a target 10 m away along d with turning
+// suppressed, so the bearing to the target stays d; with no ball, positioning never engages).
+struct Walk {
+  std::string name;
+  std::string hash;
+  std::optional<params::AgentDefinition> agent;
+  std::optional<params::ParameterSet> set;
+
+  const params::ParameterSet& SetFor(double direction_deg, bool turn) const {
+    if (set) return *set;
+    using agent::behavior::SetRole;
+    agent::behavior::SwitchingParams switching;
+    const double bearing = turn ? 180.0 : std::abs(std::remainder(direction_deg, 360.0));
+    SetRole role = agent->switching == agent::behavior::SwitchingRule::kSingle
+                       ? SetRole::kWalk
+                       : SetRole::kGoToTarget;
+    for (int i = 0; i < 2; ++i)  // settle the hysteresis: the bearing never changes
+      role = agent::behavior::ChooseSet(switching, agent->switching, role,
+                                        std::numeric_limits<double>::infinity(), bearing);
+    for (const auto& s : agent->sets)
+      if (s.role == role) return s.set;
+    return agent->sets.front().set;
+  }
+};
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+Walk LoadWalk(const std::string& name_or_path) {
+  Walk walk;
+  const bool is_path = name_or_path.find('/') != std::string::npos || EndsWith(name_or_path, ".toml");
+  bool is_agent = false;
+  if (is_path) {
+    is_agent = core::Document::LoadToml(name_or_path).Has("agent.name");
+  } else {
+    const auto sets = params::ListSets(params::SourceSetsDir());
+    const auto agents = params::ListAgents(params::SourceAgentsDir());
+    auto lower = [](std::string t) {
+      for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      return t;
+    };
+    const bool set_exists = std::find(sets.begin(), sets.end(), name_or_path) != sets.end();
+    bool agent_exists = false;
+    for (const auto& a : agents) agent_exists |= lower(a) == lower(name_or_path);
+    if (!set_exists && !agent_exists) {
+      std::vector<std::string> all = sets;
+      all.insert(all.end(), agents.begin(), agents.end());
+      throw core::UsageError(
+          "--walk `{}` is neither a parameter set (params/sets: {}) nor an agent (params/agents: "
+          "{}){}",
+          name_or_path, core::Join(sets, ", "), core::Join(agents, ", "),
+          core::DidYouMean(name_or_path, all));
+    }
+    is_agent = !set_exists;
+  }
+  if (is_agent) {
+    walk.agent = params::LoadAgentDefinition(name_or_path);
+    walk.name = walk.agent->name;
+    walk.hash = walk.agent->agent_hash;
+  } else {
+    walk.set = params::LoadParameterSet(name_or_path);
+    walk.name = walk.set->meta.name;
+    walk.hash = walk.set->content_hash;
+  }
+  return walk;
+}
+
 struct DirectionSummary {
   std::string label;
   double direction_deg = 0;
   std::vector<referee::SpeedTrialResult> trials;
+  std::string set_name;  ///< the parameter set that walked (an agent's rule picks it)
 };
 
 std::string Cell(double value, int precision) {
@@ -94,7 +170,7 @@ void RunSpeed(const SpeedOptions& o) {
   if (!(o.stand_seconds >= 0))
     throw core::UsageError("--stand-seconds {} must not be negative", o.stand_seconds);
   const auto profile = referee::ProfileByName(o.profile);
-  const auto set = params::LoadParameterSet(o.walk);
+  const Walk walk = LoadWalk(o.walk);
 
   std::vector<double> directions;
   if (o.turn) {
@@ -109,7 +185,7 @@ void RunSpeed(const SpeedOptions& o) {
   }
 
   fmt::print(stderr, "speed: `{}` ({}), {} profile, {} trial{} x {:g} s per direction, seed {}\n",
-             set.meta.name, set.content_hash, referee::ProfileName(profile), o.trials,
+             walk.name, walk.hash, referee::ProfileName(profile), o.trials,
              o.trials == 1 ? "" : "s", o.seconds, o.seed);
   core::ProgressConfig progress_config;
   progress_config.unit = "trials";
@@ -121,7 +197,9 @@ void RunSpeed(const SpeedOptions& o) {
 
   std::vector<DirectionSummary> summaries;
   for (size_t di = 0; di < directions.size(); ++di) {
-    DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}};
+    DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}, ""};
+    const params::ParameterSet& set = walk.SetFor(directions[di], o.turn);
+    summary.set_name = set.meta.name;
     for (int t = 0; t < o.trials; ++t) {
       referee::SpeedTrialConfig config;
       config.profile = profile;
@@ -171,8 +249,9 @@ void RunSpeed(const SpeedOptions& o) {
     for (const auto& s : summaries) {
       const auto sp = core::Summarize(speeds(s));
       nlohmann::json j;
-      j["walk"] = set.meta.name;
-      j["walk_hash"] = set.content_hash;
+      j["walk"] = walk.name;
+      j["walk_hash"] = walk.hash;
+      j["set"] = s.set_name;
       j["profile"] = std::string(referee::ProfileName(profile));
       j["seed"] = o.seed;
       j["build"] = VersionString();
@@ -219,11 +298,21 @@ void RunSpeed(const SpeedOptions& o) {
     row("sideways", mean_lr, drift_lr, falls(*left) + falls(*right),
         left->trials.size() + right->trials.size());
   }
+  if (walk.agent && walk.agent->sets.size() == 1) {
+    fmt::print("agent `{}` walks with its one set `{}`\n", walk.name, summaries.front().set_name);
+  } else if (walk.agent) {
+    std::vector<std::string> used;
+    for (const auto& s : summaries) used.push_back(fmt::format("{}: {}", s.label, s.set_name));
+    fmt::print("agent `{}` walked with its switching rule: {}{}\n", walk.name, core::Join(used, ", "),
+               walk.agent->switching == agent::behavior::SwitchingRule::kFinal
+                   ? " (no ball on the field, so the positioning set does not engage)"
+                   : "");
+  }
   int total_failures = 0;
   for (const auto& s : summaries) total_failures += failures(s);
-  fmt::print("walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trials per direction, "
+  fmt::print("walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trial(s) per direction, "
              "seed {}{}\n",
-             set.meta.name, set.content_hash, referee::ProfileName(profile), o.seconds, o.trials,
+             walk.name, walk.hash, referee::ProfileName(profile), o.seconds, o.trials,
              o.seed,
              total_failures ? fmt::format(", {} trials ended by a physics failure", total_failures)
                             : std::string());

@@ -75,3 +75,9 @@ TEST_CASE("speed prints the Table 2 directions with sideways as the mean of left
   }
   CHECK_THAT(r.err, Catch::Contains("trials"));  // progress goes to stderr
 }
+
+TEST_CASE("speed accepts an agent and reports the set its rule chose", "[app][speed]") {
+  const auto r = RunHolowalk("speed --walk Fast --direction forward --trials 1 --seconds 1 --stand-seconds 0.2");
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Contains("agent `Fast` walks with its one set `utaustinvilla-pos-t0`"));
+}
