@@ -20,12 +20,6 @@ size_t SideIndex(agent::Side side) { return side == agent::Side::kLeft ? 0 : 1; 
 
 const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
 
-// Heading of a robot (direction its torso faces, field frame): the torso's construction +y.
-double Heading(const RobotReadings& r) {
-  const Eigen::Vector3d forward = r.torso_pose.linear() * Eigen::Vector3d::UnitY();
-  return std::atan2(forward.y(), forward.x());
-}
-
 // Times the agent's Think into a shared counter.
 class TimedAgent : public agent::Agent {
  public:
@@ -79,12 +73,9 @@ void RulesAdapter::Apply(World& world, const RulesStep& step) {
   for (const RobotMove& move : step.moves) {
     const auto id = world.FindRobot(move.player.side, move.player.unum);
     if (!id) continue;
-    // SimSpark translates the robot keeping its orientation; World::MoveRobot keeps the heading
-    // and uprights the torso (see the header).
-    RobotPose pose;
-    pose.torso_position_m = move.torso_m;
-    pose.heading_rad = Heading(world.Readings(*id));
-    world.MoveRobot(*id, pose);
+    // SimSpark's MoveAgent: a rigid translation of the torso to the new place, orientation and
+    // joints kept (a fallen robot stays fallen).
+    world.TranslateRobot(*id, move.torso_m - world.Readings(*id).torso_pose.translation());
   }
 }
 

@@ -12,9 +12,8 @@
 // ("referee"), the simulation's vision streams, and each agent's seed
 // DeriveSeed(seed, "agent/<side>/<unum>").
 //
-// Referee moves: SimSpark translates a robot keeping its orientation (MoveAgent); this adapter
-// uses World::MoveRobot, which keeps the heading but uprights the torso (a fallen robot that is
-// moved beside the field stands up there). Noted as a known difference.
+// Referee moves: as SimSpark's MoveAgent, World::TranslateRobot moves the robot rigidly to the
+// new torso position keeping its orientation and joints (a fallen robot stays fallen).
 
 #include <array>
 #include <cstdint>

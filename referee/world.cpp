@@ -560,6 +560,13 @@ void World::MoveRobot(RobotId robot, const RobotPose& pose) {
   impl_->PlaceRigidly(r, TorsoPoseFrom(pose));
 }
 
+void World::TranslateRobot(RobotId robot, const Eigen::Vector3d& translation_m) {
+  Robot& r = impl_->R(robot);
+  Eigen::Isometry3d torso = BodyPose(impl_->TorsoBody(r));
+  torso.translation() += translation_m;
+  impl_->PlaceRigidly(r, torso);
+}
+
 void World::SetExternalForce(RobotId robot, const Eigen::Vector3d& force_n) {
   impl_->R(robot).external_force_n = force_n;
 }

@@ -119,6 +119,10 @@ class World {
   /// torso is upright with `pose.heading_rad`; joints kept, velocities zeroed (trainer
   /// "agent (move ...)" and the referee's repositioning).
   void MoveRobot(RobotId robot, const RobotPose& pose);
+  /// SimSpark's referee move (MoveAgent): every body of the robot is translated by the same
+  /// `translation_m` (field frame); orientations and the joint configuration are kept (a fallen
+  /// robot stays fallen), every velocity is zeroed.
+  void TranslateRobot(RobotId robot, const Eigen::Vector3d& translation_m);
 
   /// A force (field frame, N) applied at the torso centre on every step until changed
   /// (push tests, PILEC). Zero removes it.

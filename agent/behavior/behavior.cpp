@@ -164,7 +164,9 @@ Decision Behavior::Play(const BehaviorView& view) {
     return decision;
   }
   if (decision.role == Role::kOnBall) {
-    const Eigen::Vector2d target(p.field.half_length_m + 0.3, 0.0);
+    const Eigen::Vector2d target =
+        DribbleTarget(p.dribble, view, ball, Eigen::Vector2d(p.field.half_length_m + 0.3, 0.0),
+                      dodge_side_);
     const DribblePlan plan =
         PlanDribble(p.dribble, config_.policy, view.self, ball, target, dribble_);
     dribble_ = plan.phase;
@@ -174,6 +176,7 @@ Decision Behavior::Play(const BehaviorView& view) {
     return decision;
   }
   dribble_ = DribblePhase::kApproach;
+  dodge_side_ = 0;
   if (decision.role == Role::kGoalie) {
     MoveGoal goal;
     goal.target_m = GoalieSpot(p.field, ball);

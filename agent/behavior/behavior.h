@@ -88,6 +88,7 @@ class Behavior {
   BehaviorConfig config_;
   bool was_on_ball_ = false;
   DribblePhase dribble_ = DribblePhase::kApproach;
+  int dodge_side_ = 0;  ///< DribbleTarget's dodge in force
   SetRole set_ = SetRole::kWalk;
   std::optional<PlayMode> beamed_in_;  ///< the beam mode a beam was sent in
   bool relocalising_ = false;

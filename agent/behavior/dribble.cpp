@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace agent::behavior {
 
@@ -38,6 +39,36 @@ double OffLineAngleDeg(const Eigen::Vector2d& self_m, const Eigen::Vector2d& bal
   const Eigen::Vector2d g = Unit(target_m - ball_m, Eigen::Vector2d::UnitX());
   const Eigen::Vector2d r = Unit(self_m - ball_m, -g);
   return std::acos(std::clamp(r.dot(-g), -1.0, 1.0)) / kDegToRad;
+}
+
+Eigen::Vector2d DribbleTarget(const DribbleParams& params, const BehaviorView& view,
+                              const Eigen::Vector2d& ball_m, const Eigen::Vector2d& goal_m,
+                              int& dodge_side) {
+  const Eigen::Vector2d g = Unit(goal_m - ball_m, Eigen::Vector2d::UnitX());
+  const double cos_cone = std::cos(params.block_cone_deg * kDegToRad);
+  const double radius = dodge_side != 0 ? params.dodge_exit_radius_m : params.block_radius_m;
+  double nearest = std::numeric_limits<double>::infinity();
+  int side = 0;
+  for (const PlayerView& opponent : view.opponents) {
+    if (!opponent.known || opponent.age_s > params.opponent_max_age_s) continue;
+    const Eigen::Vector2d to_opponent = opponent.position_m - ball_m;
+    const double d = to_opponent.norm();
+    if (d > radius || d >= nearest) continue;
+    // Entering a dodge needs the opponent ahead of the ball; a dodge in force holds while the
+    // opponent stays near (the turned line no longer points at it).
+    if (dodge_side == 0 && to_opponent.dot(g) < cos_cone * d) continue;
+    nearest = d;
+    // The ball's side of the opponent, seen along the dribble line (cross product sign).
+    const double cross = g.x() * (-to_opponent.y()) - g.y() * (-to_opponent.x());
+    side = cross >= 0.0 ? 1 : -1;
+  }
+  if (side == 0) {
+    dodge_side = 0;
+    return goal_m;
+  }
+  if (dodge_side == 0) dodge_side = side;
+  const double angle = std::atan2(g.y(), g.x()) + dodge_side * params.dodge_deg * kDegToRad;
+  return ball_m + Polar(angle, (goal_m - ball_m).norm());
 }
 
 DribblePlan PlanDribble(const DribbleParams& params, MovementPolicy policy, const Pose& self,

@@ -35,6 +35,14 @@ struct DribbleParams {
   double push_exit_distance_m = 0.8;
   double push_through_m = 0.6;     ///< the walk target lies this far beyond the ball
   double face_ball_within_m = 1.0; ///< turn-toward agents face the ball this near it
+  // Dodging a blocker (DribbleTarget): an opponent this near the ball, within this angle of the
+  // dribble line beyond the ball, turns the dribble line by `dodge_deg` away from it; the dodge
+  // holds while the opponent stays within `dodge_exit_radius_m`.
+  double block_radius_m = 0.6;
+  double block_cone_deg = 50.0;
+  double dodge_deg = 35.0;  ///< inside the push exit thresholds: the push steers round
+  double dodge_exit_radius_m = 0.9;
+  double opponent_max_age_s = 1.0;  ///< only fresh opponent estimates count
 };
 
 enum class DribblePhase { kApproach = 0, kCircle, kPush };
@@ -48,6 +56,15 @@ Eigen::Vector2d DribbleApproachPoint(const Eigen::Vector2d& ball_m, const Eigen:
 /// the ball (0 = straight behind it, 180 = between the ball and the target).
 double OffLineAngleDeg(const Eigen::Vector2d& self_m, const Eigen::Vector2d& ball_m,
                        const Eigen::Vector2d& target_m);
+
+/// Where to dribble: `goal_m`, or past a blocking opponent. Two robots pushing the ball from
+/// opposite sides stall it (the Initial vs Initial traces: the ball stuck between two pushers
+/// for the rest of the half), so with an opponent close beyond the ball the line to `goal_m` is
+/// turned by `dodge_deg` toward the side of the ball away from it. `dodge_side` is the dodge in
+/// force (+1 left, -1 right, 0 none), kept as hysteresis; it is updated.
+Eigen::Vector2d DribbleTarget(const DribbleParams& params, const BehaviorView& view,
+                              const Eigen::Vector2d& ball_m, const Eigen::Vector2d& goal_m,
+                              int& dodge_side);
 
 struct DribblePlan {
   DribblePhase phase = DribblePhase::kApproach;

@@ -13,6 +13,9 @@ namespace agent::world_model {
 
 namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kGravityM_S2 = 9.81;
+/// Accelerometer readings farther than this from 1 g do not correct the tilt estimate.
+constexpr double kAccelGateM_S2 = 1.5;
 }  // namespace
 
 CameraPose CameraInTorso(double head_yaw_deg, double head_pitch_deg) {
@@ -70,7 +73,16 @@ double TorsoHeightM(const JointArray<double>& joint_deg, const Eigen::Matrix3d& 
 BodyEstimate UpdateBody(const BodyEstimate& previous, const Percept& percept, double dt_s,
                         bool with_height) {
   BodyEstimate out = previous;
-  out.imu = walk::UpdateImu(previous.imu, percept.gyro_deg_s, percept.accel_m_s2, dt_s);
+  // Only readings near 1 g correct the tilt: foot impacts and the fast walks' torso
+  // accelerations point the accelerometer far from gravity (traced: Fast's tilt estimate ran to
+  // 85 deg against a true 18 deg within 1 s of walking, and the pitched camera lost the pose).
+  // Other cycles integrate the gyro only (a non-finite reading is skipped by UpdateImu).
+  const bool quasi_static = !previous.imu.initialised ||
+                            std::abs(percept.accel_m_s2.norm() - kGravityM_S2) <= kAccelGateM_S2;
+  const Eigen::Vector3d accel =
+      quasi_static ? percept.accel_m_s2
+                   : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  out.imu = walk::UpdateImu(previous.imu, percept.gyro_deg_s, accel, dt_s);
   out.torso_rotation = walk::TorsoRotation(out.imu);
   out.camera = CameraInLevel(CameraInTorso(percept.joint_deg[Index(Joint::kHeadYaw)],
                                            percept.joint_deg[Index(Joint::kHeadPitch)]),

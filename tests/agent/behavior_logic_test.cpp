@@ -169,6 +169,45 @@ TEST_CASE("dribble: aligned behind the ball, walk through it toward the goal", "
   CHECK((far.goal.target_m - DribbleApproachPoint(ball, goal, params.behind_m)).norm() < 1e-9);
 }
 
+TEST_CASE("dribble: an opponent close beyond the ball turns the dribble line away from it",
+          "[behavior]") {
+  const DribbleParams params;
+  const Eigen::Vector2d goal(10.5, 0.0), ball(2.0, 0.0);
+  BehaviorView view = PlayOnView(2, {1.8, 0.0}, 0.0, ball);
+  auto angle_of = [&](const Eigen::Vector2d& target) {
+    return std::atan2(target.y() - ball.y(), target.x() - ball.x()) * 180.0 / kPi;
+  };
+  // Nobody in the way: straight at the goal.
+  int dodge = 0;
+  CHECK((DribbleTarget(params, view, ball, goal, dodge) - goal).norm() < 1e-9);
+  CHECK(dodge == 0);
+  // An opponent 0.4 m beyond the ball, slightly to the right of the line: go left of it.
+  PlayerView& opponent = view.opponents[3];
+  opponent.known = true;
+  opponent.age_s = 0.1;
+  opponent.position_m = {2.4, -0.05};
+  const Eigen::Vector2d left = DribbleTarget(params, view, ball, goal, dodge);
+  CHECK(dodge == 1);
+  CHECK(angle_of(left) == Approx(params.dodge_deg).margin(1e-9));
+  // The side holds while the opponent stays near, even as it crosses the line (hysteresis).
+  opponent.position_m = {2.3, 0.1};
+  CHECK(angle_of(DribbleTarget(params, view, ball, goal, dodge)) ==
+        Approx(params.dodge_deg).margin(1e-9));
+  // Once it is away, the dodge ends; an opponent behind the ball never starts one.
+  opponent.position_m = {4.0, 0.0};
+  CHECK((DribbleTarget(params, view, ball, goal, dodge) - goal).norm() < 1e-9);
+  CHECK(dodge == 0);
+  opponent.position_m = {1.6, 0.05};
+  CHECK((DribbleTarget(params, view, ball, goal, dodge) - goal).norm() < 1e-9);
+  // A stale estimate does not count.
+  opponent.position_m = {2.4, 0.05};
+  opponent.age_s = 5.0;
+  CHECK((DribbleTarget(params, view, ball, goal, dodge) - goal).norm() < 1e-9);
+  opponent.age_s = 0.1;
+  CHECK(DribbleTarget(params, view, ball, goal, dodge).y() < 0.0);  // ball left of it: go right
+  CHECK(dodge == -1);
+}
+
 TEST_CASE("movement: turn-toward turns toward the target until 1 m, holonomic keeps its heading",
           "[behavior]") {
   MovementParams params;

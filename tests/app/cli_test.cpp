@@ -2,13 +2,13 @@
 
 #include "tests/app/run_command.h"
 
-TEST_CASE("--version prints the version and the git revision", "[app][cli]") {
+TEST_CASE("the version flag prints the version and the git revision", "[app][cli]") {
   const auto r = RunHolowalk("--version");
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Catch::StartsWith("holowalk ") && Catch::Contains("(git "));
 }
 
-TEST_CASE("--help lists the subcommands", "[app][cli]") {
+TEST_CASE("the help flag lists the subcommands", "[app][cli]") {
   const auto r = RunHolowalk("--help");
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("bench"));

@@ -82,6 +82,15 @@ TEST_CASE("trace a short game", "[.trace]") {
           agent::WalkerModeName(a->walker().status().mode), d.target.x_m, d.target.y_m,
           d.target.heading_deg ? fmt::format("{:.0f}", *d.target.heading_deg) : "-",
           r.torso_pose.translation().z(), d.stand, a->walker().status().step.x_mm, a->walker().status().falls);
+      if (std::getenv("TRACE_TILT")) {
+        // Torso pitch and roll (deg): the world model's IMU estimate vs the truth.
+        const Eigen::Matrix3d est = w.body.torso_rotation;  // robot frame (x fwd, y left) -> level
+        const Eigen::Matrix3d tru = r.torso_pose.linear();   // construction frame (x right, y fwd)
+        constexpr double kDeg = 180 / std::numbers::pi;
+        fmt::print("    tilt est pitch {:6.2f} roll {:6.2f} | true pitch {:6.2f} roll {:6.2f}\n",
+                   -std::asin(est(2, 0)) * kDeg, std::asin(est(2, 1)) * kDeg,
+                   -std::asin(tru(2, 1)) * kDeg, -std::asin(tru(2, 0)) * kDeg);
+      }
     }
   };
   const auto result = referee::RunGame(config, team(left, left.name + "-L"), team(right, right.name + "-R"));
