@@ -17,6 +17,7 @@
 #include "core/random.h"
 #include "core/text.h"
 #include "referee/simulation.h"
+#include "referee/single_robot.h"
 #include "referee/speed_run.h"
 
 namespace referee {
@@ -340,14 +341,7 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
   result.seed = config.seed;
   result.segments = AllFallenSegments(course);  // overwritten segment by segment as they run
 
-  SimulationConfig sim_config;
-  sim_config.field = config.field;
-  sim_config.profile = config.profile;
-  sim_config.seed = config.seed;
-  sim_config.protocol = SimulationProtocol::kSingleRobot;  // ground truth to the agent
-  sim_config.ball_on_field = false;
-  sim_config.initial_status.play_mode = agent::PlayMode::kPlayOn;
-  Simulation sim(sim_config);
+  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
 
   // Start frame: the field centre facing +x; the robot starts there with the jitter.
   const Eigen::Vector3d start = JitteredStart(config.seed, Eigen::Vector3d::Zero(),

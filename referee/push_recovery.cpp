@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "referee/simulation.h"
+#include "referee/single_robot.h"
 #include "referee/speed_run.h"
 
 namespace referee {
@@ -30,20 +31,9 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
   PushTrialResult result;
   result.seed = config.seed;
 
-  SimulationConfig sim_config;
-  sim_config.field = config.field;
-  sim_config.profile = config.profile;
-  sim_config.seed = config.seed;
-  sim_config.protocol = SimulationProtocol::kSingleRobot;
-  sim_config.ball_on_field = false;
-  sim_config.initial_status.play_mode = agent::PlayMode::kPlayOn;
-  Simulation sim(sim_config);
-
-  core::Rng jitter(core::DeriveSeed(config.seed, "push/start-jitter"));
-  RobotPose pose;
-  pose.torso_position_m.x() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
-  pose.torso_position_m.y() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
-  pose.heading_rad = jitter.Uniform(-config.jitter_heading_deg, config.jitter_heading_deg) * kDegToRad;
+  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
+  const RobotPose pose = JitteredCentrePose(config.seed, "push/start-jitter",
+                                            config.jitter_position_m, config.jitter_heading_deg);
   core::Rng push_rng(core::DeriveSeed(config.seed, "push/push"));
   const double push_at_s = config.walk_before_push_s + push_rng.Uniform(0.0, config.push_time_jitter_s);
   const double force_n =
@@ -55,10 +45,7 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
   agent::Walker* walker = walker_owned.get();
   const RobotId robot =
       sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(walker_owned));
-  sim.mutable_world().SetBall(
-      Eigen::Vector3d(-config.field.half_length_m() - 4.0, config.field.half_width_m() + 4.0,
-                      config.field.ball_radius_m),
-      Eigen::Vector3d::Zero());
+  ParkBall(sim.mutable_world(), config.field);  // no ball on the field
   const auto step = agent::walk::DirectionalStep(walk, config.walk_direction_deg);
   walker->SetCommand(agent::WalkCommand{step.x_mm, step.y_mm, 0.0});
 

@@ -8,8 +8,8 @@
 #include "agent/walk/trajectories.h"
 #include "agent/walker.h"
 #include "core/error.h"
-#include "core/random.h"
 #include "referee/simulation.h"
+#include "referee/single_robot.h"
 
 namespace referee {
 
@@ -38,22 +38,9 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
   result.seed = config.seed;
   result.direction_deg = config.direction_deg;
 
-  SimulationConfig sim_config;
-  sim_config.field = config.field;
-  sim_config.profile = config.profile;
-  sim_config.seed = config.seed;
-  sim_config.protocol = SimulationProtocol::kSingleRobot;
-  sim_config.ball_on_field = false;
-  sim_config.initial_status.play_mode = agent::PlayMode::kPlayOn;
-  Simulation sim(sim_config);
-
-  // Start pose: the field centre facing +x, jittered (DESIGN 6.1), from its own stream.
-  core::Rng jitter(core::DeriveSeed(config.seed, "speed/start-jitter"));
-  RobotPose pose;
-  pose.torso_position_m.x() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
-  pose.torso_position_m.y() = jitter.Uniform(-config.jitter_position_m, config.jitter_position_m);
-  pose.heading_rad =
-      jitter.Uniform(-config.jitter_heading_deg, config.jitter_heading_deg) * kDegToRad;
+  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
+  const RobotPose pose = JitteredCentrePose(config.seed, "speed/start-jitter",
+                                            config.jitter_position_m, config.jitter_heading_deg);
 
   agent::WalkerConfig walker_config;
   walker_config.walk = walk;
@@ -61,11 +48,7 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
   agent::Walker* walker = walker_owned.get();
   const RobotId robot =
       sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(walker_owned));
-  // No ball on the field: park it far outside play, at rest.
-  sim.mutable_world().SetBall(
-      Eigen::Vector3d(-config.field.half_length_m() - 4.0, config.field.half_width_m() + 4.0,
-                      config.field.ball_radius_m),
-      Eigen::Vector3d::Zero());
+  ParkBall(sim.mutable_world(), config.field);  // no ball on the field
 
   const auto stand_cycles = static_cast<int64_t>(std::llround(config.stand_s / World::kStepS));
   const auto walk_cycles = static_cast<int64_t>(std::llround(config.walk_s / World::kStepS));

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "referee/simulation.h"
+#include "referee/single_robot.h"
 #include "referee/speed_run.h"
 
 namespace referee {
@@ -89,14 +90,7 @@ DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& 
   DriveBallResult result;
   result.seed = config.seed;
 
-  SimulationConfig sim_config;
-  sim_config.field = config.field;
-  sim_config.profile = config.profile;
-  sim_config.seed = config.seed;
-  sim_config.protocol = SimulationProtocol::kSingleRobot;  // ground truth to the agent
-  sim_config.ball_on_field = true;
-  sim_config.initial_status.play_mode = agent::PlayMode::kPlayOn;
-  Simulation sim(sim_config);
+  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, true));
 
   const Eigen::Vector3d start = DriveBallStartPose(config);
   result.start_pose = start;

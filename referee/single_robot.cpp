@@ -1,0 +1,38 @@
+#include "referee/single_robot.h"
+
+#include <numbers>
+
+#include "core/random.h"
+
+namespace referee {
+
+SimulationConfig SingleRobotConfig(const FieldModel& field, PhysicsProfileKind profile,
+                                   uint64_t seed, bool ball_on_field) {
+  SimulationConfig config;
+  config.field = field;
+  config.profile = profile;
+  config.seed = seed;
+  config.protocol = SimulationProtocol::kSingleRobot;  // ground truth to the agent
+  config.ball_on_field = ball_on_field;
+  config.initial_status.play_mode = agent::PlayMode::kPlayOn;
+  return config;
+}
+
+RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
+                             double jitter_heading_deg) {
+  core::Rng jitter(core::DeriveSeed(seed, stream));
+  RobotPose pose;
+  pose.torso_position_m.x() = jitter.Uniform(-jitter_position_m, jitter_position_m);
+  pose.torso_position_m.y() = jitter.Uniform(-jitter_position_m, jitter_position_m);
+  pose.heading_rad =
+      jitter.Uniform(-jitter_heading_deg, jitter_heading_deg) * std::numbers::pi / 180.0;
+  return pose;
+}
+
+void ParkBall(World& world, const FieldModel& field) {
+  world.SetBall(Eigen::Vector3d(-field.half_length_m() - 4.0, field.half_width_m() + 4.0,
+                                field.ball_radius_m),
+                Eigen::Vector3d::Zero());
+}
+
+}  // namespace referee
