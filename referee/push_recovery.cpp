@@ -18,11 +18,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-double Heading(const RobotReadings& r) {
-  const Eigen::Vector3d forward = r.torso_pose.linear() * Eigen::Vector3d::UnitY();
-  return std::atan2(forward.y(), forward.x());
-}
-
 int64_t Cycles(double seconds) { return static_cast<int64_t>(std::llround(seconds / World::kStepS)); }
 
 }  // namespace

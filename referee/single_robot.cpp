@@ -1,5 +1,6 @@
 #include "referee/single_robot.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "core/random.h"
@@ -27,6 +28,11 @@ RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitt
   pose.heading_rad =
       jitter.Uniform(-jitter_heading_deg, jitter_heading_deg) * std::numbers::pi / 180.0;
   return pose;
+}
+
+double Heading(const RobotReadings& readings) {
+  const Eigen::Vector3d forward = readings.torso_pose.linear() * Eigen::Vector3d::UnitY();
+  return std::atan2(forward.y(), forward.x());
 }
 
 void ParkBall(World& world, const FieldModel& field) {

@@ -22,6 +22,9 @@ SimulationConfig SingleRobotConfig(const FieldModel& field, PhysicsProfileKind p
 RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
                              double jitter_heading_deg);
 
+/// The direction the robot faces (field frame, rad, 0 = +x): its torso's local +y axis.
+double Heading(const RobotReadings& readings);
+
 /// Parks the ball far outside play, at rest (protocols with no ball on the field).
 void ParkBall(World& world, const FieldModel& field);
 

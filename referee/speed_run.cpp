@@ -17,12 +17,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// Heading of the robot (direction its torso faces, field frame, rad): the torso's local +y.
-double Heading(const RobotReadings& r) {
-  const Eigen::Vector3d forward = r.torso_pose.linear() * Eigen::Vector3d::UnitY();
-  return std::atan2(forward.y(), forward.x());
-}
-
 double WrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
