@@ -1,11 +1,15 @@
 // holowalk speed: directional walking speeds (DESIGN 6.2, 9; the paper's Table 2).
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -14,13 +18,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "agent/behavior/set_switching.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/random.h"
 #include "core/stats.h"
-#include "agent/behavior/set_switching.h"
 #include "core/text.h"
+#include "league/speed_store.h"
 #include "params/agent_def.h"
 #include "params/parameter_set.h"
 #include "referee/speed_run.h"
@@ -39,6 +44,7 @@ struct SpeedOptions {
   uint64_t seed = 1;
   std::string profile = "fast";
   bool json = false;
+  std::string db;  ///< empty: no store
 };
 
 // A direction word or number of degrees.
@@ -164,6 +170,125 @@ std::string Cell(double value, int precision) {
   return std::isfinite(value) ? fmt::format("{:.{}f}", value, precision) : std::string("n/a");
 }
 
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnSpeedStopSignal(int) {
+  g_stop.store(true);
+  static const char kMessage[] =
+      "\nspeed: stopping after the trial in flight (finished trials are stored); Ctrl-C again "
+      "quits at once\n";
+  [[maybe_unused]] const auto written = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+}
+
+// While a stored campaign plays, SIGINT/SIGTERM ask it to stop after the trial in flight; the
+// second one ends the process at once (every finished trial is already committed).
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(false);
+    struct sigaction action {};
+    action.sa_handler = OnSpeedStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// `--db`: the campaign of this walk and profile in the store; its trial list is stored before
+// play, only the trials without a result are played, and the summaries are read back from the
+// store (bit-exact doubles), so the table is the one an uninterrupted run without --db prints.
+template <typename TrialConfig>
+std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Walk& walk,
+                                                const std::vector<double>& directions,
+                                                referee::PhysicsProfileKind profile,
+                                                const TrialConfig& trial_config) {
+  league::SpeedCampaignConfig campaign_config;
+  campaign_config.walk = walk.name;
+  campaign_config.walk_kind = walk.agent ? "agent" : "set";
+  campaign_config.walk_hash = walk.hash;
+  campaign_config.walk_source = o.walk;
+  campaign_config.switching =
+      walk.agent ? std::string(agent::behavior::SwitchingRuleName(walk.agent->switching)) : "";
+  campaign_config.profile = std::string(referee::ProfileName(profile));
+  campaign_config.seed = o.seed;
+  campaign_config.seconds = o.seconds;
+  campaign_config.stand_seconds = o.stand_seconds;
+
+  std::vector<league::SpeedTrialPlan> plan;
+  std::vector<const params::ParameterSet*> sets;  // per direction
+  for (double d : directions) {
+    const params::ParameterSet& set = walk.SetFor(d, o.turn);
+    sets.push_back(&set);
+    for (int t = 0; t < o.trials; ++t) {
+      plan.push_back(league::SpeedTrialPlan{DirectionLabel(d, o.turn), d, o.turn, t,
+                                            league::SpeedTrialSeed(o.seed, t), set.meta.name,
+                                            set.content_hash});
+    }
+  }
+  league::SpeedStore store = league::SpeedStore::OpenForWriting(o.db);
+  const league::SpeedCampaign campaign =
+      store.FindOrCreateCampaign(campaign_config, VersionString());
+  const std::vector<league::SpeedTrial> trials = store.PlanTrials(campaign.id, plan);
+  std::map<std::string, const params::ParameterSet*> set_of_direction;
+  for (size_t di = 0; di < directions.size(); ++di)
+    set_of_direction[DirectionLabel(directions[di], o.turn)] = sets[di];
+
+  league::SpeedPlayOptions play;
+  play.build = VersionString();
+  play.stop = &g_stop;
+  play.progress_interval_s = 5.0;
+  league::SpeedPlaySummary summary;
+  {
+    StopSignals signals;
+    size_t stored = 0;
+    for (const auto& t : trials) stored += store.Result(t.id) ? 1 : 0;
+    fmt::print(
+        stderr,
+        "speed: store {}, campaign of walk `{}` ({} profile): {} of {} trials stored, {} to play\n",
+        store.path(), campaign.config.walk, campaign.config.profile, stored, trials.size(),
+        trials.size() - stored);
+    summary = league::PlayMissingSpeedTrials(
+        store, trials,
+        [&](const league::SpeedTrial& t) {
+          return referee::RunSpeedTrial(trial_config(t.plan.direction_deg, t.plan.seed),
+                                        set_of_direction.at(t.plan.direction)->walk);
+        },
+        play, std::cerr);
+  }
+  if (summary.interrupted) {
+    throw core::RuntimeError(
+        "speed interrupted: {} of {} trials stored ({} played now); run the same command again "
+        "to play the rest",
+        summary.already_done + summary.played, summary.planned, summary.played);
+  }
+
+  std::vector<DirectionSummary> summaries;
+  size_t next = 0;
+  for (size_t di = 0; di < directions.size(); ++di) {
+    DirectionSummary s{
+        DirectionLabel(directions[di], o.turn), directions[di], {}, sets[di]->meta.name};
+    for (int t = 0; t < o.trials; ++t, ++next) {
+      const auto record = store.Result(trials[next].id);
+      HOLOWALK_CHECK(record.has_value(), "speed trial {} has no result after play",
+                     trials[next].id);
+      s.trials.push_back(record->result);
+    }
+    summaries.push_back(std::move(s));
+  }
+  return summaries;
+}
+
 void RunSpeed(const SpeedOptions& o) {
   if (o.trials < 1) throw core::UsageError("--trials {} must be at least 1", o.trials);
   if (!(o.seconds > 0)) throw core::UsageError("--seconds {} must be positive", o.seconds);
@@ -187,32 +312,40 @@ void RunSpeed(const SpeedOptions& o) {
   fmt::print(stderr, "speed: `{}` ({}), {} profile, {} trial{} x {:g} s per direction, seed {}\n",
              walk.name, walk.hash, referee::ProfileName(profile), o.trials,
              o.trials == 1 ? "" : "s", o.seconds, o.seed);
-  core::ProgressConfig progress_config;
-  progress_config.unit = "trials";
-  core::ProgressPrinter progress(
-      std::cerr,
-      core::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
-                     core::ProgressPrinter::SteadyClock()(), progress_config),
-      core::ProgressPrinter::SteadyClock(), 5.0);
+  auto trial_config = [&](double direction_deg, uint64_t seed) {
+    referee::SpeedTrialConfig config;
+    config.profile = profile;
+    config.seed = seed;
+    config.direction_deg = direction_deg;
+    config.turn = o.turn;
+    config.walk_s = o.seconds;
+    config.stand_s = o.stand_seconds;
+    return config;
+  };
 
   std::vector<DirectionSummary> summaries;
-  for (size_t di = 0; di < directions.size(); ++di) {
-    DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}, ""};
-    const params::ParameterSet& set = walk.SetFor(directions[di], o.turn);
-    summary.set_name = set.meta.name;
-    for (int t = 0; t < o.trials; ++t) {
-      referee::SpeedTrialConfig config;
-      config.profile = profile;
-      // Trial t of every direction shares its seed, so directions see the same start poses.
-      config.seed = core::DeriveSeed(o.seed, static_cast<uint64_t>(t));
-      config.direction_deg = directions[di];
-      config.turn = o.turn;
-      config.walk_s = o.seconds;
-      config.stand_s = o.stand_seconds;
-      summary.trials.push_back(referee::RunSpeedTrial(config, set.walk));
-      progress.Add();
+  if (o.db.empty()) {
+    core::ProgressConfig progress_config;
+    progress_config.unit = "trials";
+    core::ProgressPrinter progress(
+        std::cerr,
+        core::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
+                       core::ProgressPrinter::SteadyClock()(), progress_config),
+        core::ProgressPrinter::SteadyClock(), 5.0);
+    for (size_t di = 0; di < directions.size(); ++di) {
+      DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}, ""};
+      const params::ParameterSet& set = walk.SetFor(directions[di], o.turn);
+      summary.set_name = set.meta.name;
+      for (int t = 0; t < o.trials; ++t) {
+        // Trial t of every direction shares its seed, so directions see the same start poses.
+        summary.trials.push_back(referee::RunSpeedTrial(
+            trial_config(directions[di], league::SpeedTrialSeed(o.seed, t)), set.walk));
+        progress.Add();
+      }
+      summaries.push_back(std::move(summary));
     }
-    summaries.push_back(std::move(summary));
+  } else {
+    summaries = RunStoredCampaign(o, walk, directions, profile, trial_config);
   }
 
   auto speeds = [&](const DirectionSummary& s) {
@@ -337,6 +470,9 @@ void AddSpeed(CLI::App& root) {
   cmd->add_option("--profile", options->profile, "Physics profile: fast|faithful")
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "One JSON line per direction instead of the table");
+  cmd->add_option("--db", options->db,
+                  "Store every trial in this SQLite file (planned before play; the same command "
+                  "again plays only the missing trials; read it with `holowalk report speeds`)");
   cmd->callback([options] { RunSpeed(*options); });
 }
 

@@ -451,10 +451,7 @@ ReportKind ParseReportKind(std::string_view name) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (names[i] == name) return static_cast<ReportKind>(i);
   }
-  std::string later;
-  if (name == "speeds" || name == "learning")
-    later = fmt::format(" (`{}` needs its store, which this build does not have yet)", name);
-  throw core::UsageError("report kind `{}` is not available{}; accepted: {}{}", name, later,
+  throw core::UsageError("league report kind `{}` is not known; accepted: {}{}", name,
                          core::Join(names, ", "), core::DidYouMean(name, names));
 }
 

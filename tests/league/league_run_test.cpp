@@ -310,7 +310,7 @@ TEST_CASE("league and report command-line errors name the file, the key and what
 
   const auto kind = RunHolowalk(dir, "report speeds --db " + (dir / "none.db").string());
   CHECK(kind.status == 2);
-  CHECK_THAT(kind.err, Catch::Contains("accepted: cross, record, games"));
+  CHECK_THAT(kind.err, Catch::Contains("none.db") && Catch::Contains("holowalk speed --walk W --db"));
   const auto format = RunHolowalk(dir, "report cross --format markdwn --db " + (dir / "none.db").string());
   CHECK(format.status == 2);
   CHECK_THAT(format.err, Catch::Contains("did you mean `markdown`"));

@@ -185,5 +185,5 @@ TEST_CASE("tables render in every format with the format's escaping") {
   CHECK_THAT(text, Catch::Contains("<x>        50%"));
   CHECK(reports::ParseFormat("latex") == reports::Format::kLatex);
   CHECK_THROWS_WITH(reports::ParseFormat("svg"), Catch::Contains("accepted: text, markdown, csv, latex, html, json"));
-  CHECK_THROWS_WITH(reports::ParseReportKind("speeds"), Catch::Contains("needs its store"));
+  CHECK_THROWS_WITH(reports::ParseReportKind("crosss"), Catch::Contains("accepted: cross, record, games"));
 }
