@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/problems.h"
 #include "core/text.h"
 
 namespace league {
@@ -142,13 +143,7 @@ LeagueConfig LoadLeagueConfig(const core::Document& doc) {
   LeagueConfig c;
   std::vector<std::string> problems;
   // Collects a key's problem instead of stopping at the first one.
-  const auto attempt = [&](auto&& load) {
-    try {
-      load();
-    } catch (const core::Error& e) {
-      problems.push_back(e.what());
-    }
-  };
+  const auto attempt = core::ProblemCollector(problems);
   attempt([&] { c.name = doc.GetString("name"); });
   attempt([&] { c.agents = doc.GetStringList("agents"); });
   attempt([&] { c.format = Choice(doc, "format", kFormats, problems); });

@@ -1,39 +1,19 @@
 #include "params/agent_def.h"
 
 #include <algorithm>
-#include <cctype>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/fields.h"
 #include "core/hash.h"
+#include "core/problems.h"
 #include "core/text.h"
+#include "params/lookup.h"
 
 namespace params {
 
 namespace {
 
 namespace behavior = agent::behavior;
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
-bool LooksLikePath(const std::string& s) {
-  return s.find('/') != std::string::npos || (s.size() > 5 && s.ends_with(".toml"));
-}
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::UsageError("cannot read agent file `{}`", path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 const char* kAgentKeys[] = {"agent.name", "agent.description", "agent.policy", "agent.switching"};
 
@@ -62,15 +42,15 @@ std::filesystem::path ResolveSet(const std::string& reference, const std::string
   }
   std::vector<std::filesystem::path> search = set_dirs;
   search.push_back(SourceSetsDir());
-  std::vector<std::string> tried, known;
+  auto lookup = FindNamedFile(reference, search, NameMatch::kExact);
+  if (lookup.found) return *lookup.found;
+  std::vector<std::string> tried;
   for (const auto& dir : search) {
     const auto candidate = dir / (reference + ".toml");
-    if (std::filesystem::is_regular_file(candidate)) return candidate;
     const std::string shown = std::filesystem::weakly_canonical(candidate).string();
-    if (std::find(tried.begin(), tried.end(), shown) != tried.end()) continue;
-    tried.push_back(shown);
-    for (auto& n : ListSets(dir)) known.push_back(std::move(n));
+    if (std::find(tried.begin(), tried.end(), shown) == tried.end()) tried.push_back(shown);
   }
+  auto& known = lookup.known;
   std::sort(known.begin(), known.end());
   known.erase(std::unique(known.begin(), known.end()), known.end());
   throw core::UsageError(
@@ -89,13 +69,7 @@ AgentDefinition ParseAgentDefinition(std::string_view text, const std::string& s
   const core::Document doc = core::Document::ParseToml(text, source);
   AgentDefinition def;
   std::vector<std::string> problems;
-  auto collect = [&](auto&& load) {
-    try {
-      load();
-    } catch (const core::Error& e) {
-      problems.emplace_back(e.what());
-    }
-  };
+  auto collect = core::ProblemCollector(problems);
   auto require = [&](const std::string& key, std::string& out, std::string_view meaning) {
     if (!doc.Has(key)) {
       problems.push_back(fmt::format("{}: missing key `{}` ({})", source, key, meaning));
@@ -154,22 +128,14 @@ AgentDefinition ParseAgentDefinition(std::string_view text, const std::string& s
 }
 
 AgentDefinition LoadAgentDefinitionFile(const std::filesystem::path& path) {
-  return ParseAgentDefinition(ReadText(path), path.string(), path.parent_path());
+  return ParseAgentDefinition(ReadTextFile(path, "agent file"), path.string(), path.parent_path());
 }
 
 std::filesystem::path SourceAgentsDir() {
   return std::filesystem::path(__FILE__).parent_path() / "agents";
 }
 
-std::vector<std::string> ListAgents(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> ListAgents(const std::filesystem::path& dir) { return ListTomlStems(dir); }
 
 AgentDefinition LoadAgentDefinition(const std::string& name_or_path,
                                     const std::vector<std::filesystem::path>& dirs) {
@@ -180,20 +146,13 @@ AgentDefinition LoadAgentDefinition(const std::string& name_or_path,
   }
   std::vector<std::filesystem::path> search = dirs;
   search.push_back(SourceAgentsDir());
-  std::vector<std::string> known, searched;
-  const std::string wanted = Lower(name_or_path);
-  for (const auto& dir : search) {
-    for (const auto& stem : ListAgents(dir)) {
-      if (Lower(stem) == wanted) return LoadAgentDefinitionFile(dir / (stem + ".toml"));
-      known.push_back(stem);
-    }
-    searched.push_back(dir.string());
-  }
+  const auto lookup = FindNamedFile(name_or_path, search, NameMatch::kIgnoreCase);
+  if (lookup.found) return LoadAgentDefinitionFile(*lookup.found);
   throw core::UsageError("no agent `{}` in {} (agents there: {}){}; an agent is a file "
                          "params/agents/NAME.toml, or pass a path",
-                         name_or_path, core::Join(searched, ", "),
-                         known.empty() ? "none" : core::Join(known, ", "),
-                         core::DidYouMean(wanted, known));
+                         name_or_path, core::Join(lookup.searched, ", "),
+                         lookup.known.empty() ? "none" : core::Join(lookup.known, ", "),
+                         core::DidYouMean(Lower(name_or_path), lookup.known));
 }
 
 agent::SoccerAgentConfig SoccerConfigFor(const AgentDefinition& definition,

@@ -193,6 +193,18 @@ double ReflectIntoBounds(double x, double lo, double hi) {
   return std::clamp(lo + t, lo, hi);
 }
 
+std::vector<int> RankByFitness(const std::vector<double>& fitnesses) {
+  std::vector<int> order(fitnesses.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const double fa = fitnesses[static_cast<size_t>(a)], fb = fitnesses[static_cast<size_t>(b)];
+    if (std::isnan(fb)) return !std::isnan(fa);
+    if (std::isnan(fa)) return false;
+    return fa > fb;
+  });
+  return order;
+}
+
 Cmaes::Cmaes(const CmaesConfig& config) : config_(config) {
   Validate();
   const int n = static_cast<int>(config_.initial_mean.size());
@@ -288,14 +300,7 @@ void Cmaes::Tell(const std::vector<double>& fitnesses) {
                              generation_, fitnesses.size(), s.lambda);
 
   // Rank: descending fitness (maximisation), NaN last, ties by candidate index.
-  std::vector<int> order(static_cast<size_t>(s.lambda));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const double fa = fitnesses[static_cast<size_t>(a)], fb = fitnesses[static_cast<size_t>(b)];
-    if (std::isnan(fb)) return !std::isnan(fa);
-    if (std::isnan(fa)) return false;
-    return fa > fb;
-  });
+  const std::vector<int> order = RankByFitness(fitnesses);
 
   // Best so far (phenotype of the top-ranked candidate).
   const Eigen::MatrixXd z = DrawStandardNormals();

@@ -78,6 +78,10 @@ CmaesStrategy DefaultCmaesStrategy(int dimension, int lambda);
 /// interval is unbounded on the side x lies beyond.
 double ReflectIntoBounds(double x, double lo, double hi);
 
+/// Candidate indices by descending fitness (maximisation); NaN last; ties by ascending index.
+/// The ranking Tell() selects by, and the one that picks a generation's best.
+std::vector<int> RankByFitness(const std::vector<double>& fitnesses);
+
 class Cmaes {
  public:
   /// Checks the configuration (throws core::Error naming the bad value).

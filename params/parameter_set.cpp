@@ -1,12 +1,10 @@
 #include "params/parameter_set.h"
 
-#include <algorithm>
-#include <fstream>
-#include <sstream>
-
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/problems.h"
 #include "core/text.h"
+#include "params/lookup.h"
 
 namespace params {
 
@@ -28,18 +26,6 @@ std::vector<std::string> KnownKeys() {
   return keys;
 }
 
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::UsageError("cannot read parameter set `{}`", path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool LooksLikePath(const std::string& s) {
-  return s.find('/') != std::string::npos || (s.size() > 5 && s.ends_with(".toml"));
-}
-
 }  // namespace
 
 core::FieldList<ParameterSetMeta> MetaFields() { return kMetaFields; }
@@ -48,13 +34,7 @@ ParameterSet ParseParameterSet(std::string_view text, const std::string& source)
   const core::Document doc = core::Document::ParseToml(text, source);
   ParameterSet set;
   std::vector<std::string> problems;
-  auto collect = [&](auto&& load) {
-    try {
-      load();
-    } catch (const core::Error& e) {
-      problems.emplace_back(e.what());
-    }
-  };
+  auto collect = core::ProblemCollector(problems);
   // Unknown keys (with did-you-mean), then missing, mistyped and out-of-range ones, together.
   const auto known = KnownKeys();
   for (const auto& key : known) {
@@ -76,7 +56,7 @@ ParameterSet ParseParameterSet(std::string_view text, const std::string& source)
 }
 
 ParameterSet LoadParameterSetFile(const std::filesystem::path& path) {
-  return ParseParameterSet(ReadText(path), path.string());
+  return ParseParameterSet(ReadTextFile(path, "parameter set"), path.string());
 }
 
 std::filesystem::path SourceSetsDir() {
@@ -84,31 +64,19 @@ std::filesystem::path SourceSetsDir() {
   return std::filesystem::path(__FILE__).parent_path() / "sets";
 }
 
-std::vector<std::string> ListSets(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> ListSets(const std::filesystem::path& dir) { return ListTomlStems(dir); }
 
 ParameterSet LoadParameterSet(const std::string& name_or_path,
                               const std::vector<std::filesystem::path>& dirs) {
   if (LooksLikePath(name_or_path)) return LoadParameterSetFile(name_or_path);
   std::vector<std::filesystem::path> search = dirs;
   search.push_back(SourceSetsDir());
-  std::vector<std::string> known, searched;
-  for (const auto& dir : search) {
-    const auto candidate = dir / (name_or_path + ".toml");
-    if (std::filesystem::is_regular_file(candidate)) return LoadParameterSetFile(candidate);
-    searched.push_back(dir.string());
-    for (auto& n : ListSets(dir)) known.push_back(std::move(n));
-  }
+  const auto lookup = FindNamedFile(name_or_path, search, NameMatch::kExact);
+  if (lookup.found) return LoadParameterSetFile(*lookup.found);
   throw core::UsageError("no parameter set `{}` in {} (sets there: {}){}", name_or_path,
-                         core::Join(searched, ", "), known.empty() ? "none" : core::Join(known, ", "),
-                         core::DidYouMean(name_or_path, known));
+                         core::Join(lookup.searched, ", "),
+                         lookup.known.empty() ? "none" : core::Join(lookup.known, ", "),
+                         core::DidYouMean(name_or_path, lookup.known));
 }
 
 std::string SaveParameterSet(const ParameterSet& set) {

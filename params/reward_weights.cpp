@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 #include "core/error.h"
 #include "core/text.h"
+#include "params/cmaes.h"
 
 namespace params {
 
@@ -61,18 +61,6 @@ RewardWeights WeightsFromRewards(const DirectionalRewards& rewards) {
   // Equation 7: normalise to sum 1.
   const double total = w_fw + w_bw + w_sw;
   return RewardWeights{w_fw / total, w_bw / total, w_sw / total};
-}
-
-std::vector<int> RankByFitness(const std::vector<double>& fitnesses) {
-  std::vector<int> order(fitnesses.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const double fa = fitnesses[static_cast<size_t>(a)], fb = fitnesses[static_cast<size_t>(b)];
-    if (std::isnan(fb)) return !std::isnan(fa);
-    if (std::isnan(fa)) return false;
-    return fa > fb;
-  });
-  return order;
 }
 
 std::vector<double> LogRankWeights(int population_size) {

@@ -99,8 +99,7 @@ std::vector<double> WeightedFitnesses(const std::vector<CandidateRewards>& rewar
 /// Equations 5-7: weights inversely proportional to the floored rewards, normalised.
 RewardWeights WeightsFromRewards(const DirectionalRewards& rewards);
 
-/// Candidate indices by descending fitness; NaN last; ties by ascending index.
-std::vector<int> RankByFitness(const std::vector<double>& fitnesses);
+// RankByFitness (candidate indices by descending fitness, NaN last) is in params/cmaes.h.
 
 /// The DynamicAvgRewards weights weight_r, r = 1..floor(population_size / 2), summing to 1.
 std::vector<double> LogRankWeights(int population_size);

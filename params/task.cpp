@@ -4,26 +4,19 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 #include "core/error.h"
 #include "core/fields.h"
 #include "core/hash.h"
+#include "core/problems.h"
 #include "core/text.h"
+#include "params/lookup.h"
 
 namespace params {
 
 namespace {
-
-std::string Lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 template <typename E, size_t N>
 E ByName(std::string_view what, std::string_view name, const std::string& origin,
@@ -107,13 +100,7 @@ Task ParseTask(std::string_view text, const std::string& source) {
   task.origin = source;
   task.content_hash = core::ContentHash(text);
   std::vector<std::string> problems;
-  auto attempt = [&](auto&& f) {
-    try {
-      f();
-    } catch (const core::Error& e) {
-      problems.push_back(e.what());
-    }
-  };
+  auto attempt = core::ProblemCollector(problems);
   attempt([&] { task.name = doc.GetString("task.name"); });
   attempt([&] { task.description = doc.GetString("task.description"); });
   attempt([&] {
@@ -273,36 +260,22 @@ Task ParseTask(std::string_view text, const std::string& source) {
 }
 
 Task LoadTaskFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw core::UsageError("cannot read task file `{}`", path.string());
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseTask(text.str(), path.string());
+  return ParseTask(ReadTextFile(path, "task file"), path.string());
 }
 
 std::filesystem::path SourceTasksDir() {
   return std::filesystem::path(__FILE__).parent_path() / "tasks";
 }
 
-std::vector<std::string> ListTasks(const std::filesystem::path& dir) {
-  std::vector<std::string> names;
-  if (!std::filesystem::is_directory(dir)) return names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> ListTasks(const std::filesystem::path& dir) { return ListTomlStems(dir); }
 
 Task LoadTask(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos ||
-      (name_or_path.size() > 5 && name_or_path.ends_with(".toml")))
-    return LoadTaskFile(name_or_path);
-  const auto names = ListTasks(SourceTasksDir());
-  for (const auto& n : names)
-    if (Lower(n) == Lower(name_or_path)) return LoadTaskFile(SourceTasksDir() / (n + ".toml"));
+  if (LooksLikePath(name_or_path)) return LoadTaskFile(name_or_path);
+  const auto lookup = FindNamedFile(name_or_path, {SourceTasksDir()}, NameMatch::kIgnoreCase);
+  if (lookup.found) return LoadTaskFile(*lookup.found);
   throw core::UsageError("unknown task `{}`{}; tasks in {}: {}", name_or_path,
-                         core::DidYouMean(name_or_path, names), SourceTasksDir().string(),
-                         core::Join(names, ", "));
+                         core::DidYouMean(name_or_path, lookup.known), SourceTasksDir().string(),
+                         core::Join(lookup.known, ", "));
 }
 
 agent::walk::WalkParams ApplyCandidate(const Task& task, const agent::walk::WalkParams& base,

@@ -1,6 +1,8 @@
 #pragma once
-// The soccer field as a model value: dimensions, goals, walls, landmarks and the lines vision
-// reports. The 2011 field (21 x 14 m) is the default; 2012's 30 x 20 m is a configuration.
+// The soccer field as a model value: the field geometry (dimensions, goals, landmarks and the
+// lines vision reports: agent/field_geometry.h, shared with the agents) plus what only the
+// referee knows: rule distances, the ball and the boundary walls. The 2011 field (21 x 14 m) is
+// the default; 2012's 30 x 20 m is a configuration.
 // Values copied into the project from rcssserver3d 0.6.5 (R065 naosoccersim.rb, soccer.rsg,
 // goal.rsg) and 0.6.6, as tabulated in simspark-2011.md sections 3.1-3.2 and 8.
 // Field frame: x toward the right team's goal, y left (seen from the left team), z up.
@@ -11,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "agent/field_geometry.h"
 #include "agent/percept.h"
 
 namespace referee {
@@ -20,18 +23,11 @@ struct LineSegment {
   Eigen::Vector3d end_m;
 };
 
-struct FieldModel {
+/// The geometry's fields (length_m, width_m, goal_*, penalty_depth_m, drawn_penalty_half_width_m,
+/// centre_circle_*) come from agent::FieldGeometry.
+struct FieldModel : agent::FieldGeometry {
   std::string name = "2011";
-  double length_m = 21.0;            ///< along x
-  double width_m = 14.0;             ///< along y
-  double goal_width_m = 2.1;
-  double goal_depth_m = 0.6;
-  double goal_height_m = 0.8;
-  double goal_post_thickness_m = 0.04;
-  double penalty_depth_m = 1.8;      ///< rule area depth from the goal line
   double penalty_width_m = 6.0;      ///< rule area width (PenaltyWidth 3.9 + goal width 2.1)
-  double drawn_penalty_half_width_m = 1.95;  ///< 2011 drew the penalty stubs at |y| = 1.95
-  double centre_circle_radius_m = 1.8;       ///< as drawn for vision (10-segment polygon)
   double free_kick_distance_m = 1.3;
   double free_kick_move_distance_m = 1.5;
   double goal_kick_distance_m = 1.0;
@@ -42,8 +38,7 @@ struct FieldModel {
   double end_wall_x_m = 17.493;       ///< boundary walls (1 x 1 m cross-section, centred z 0)
   double side_wall_y_m = 17.5;
 
-  double half_length_m() const { return length_m / 2; }
-  double half_width_m() const { return width_m / 2; }
+  bool operator==(const FieldModel&) const = default;
 };
 
 /// The 2011 competition field.
@@ -57,7 +52,7 @@ FieldModel FieldByName(const std::string& name);
 std::array<Eigen::Vector3d, agent::kNumLandmarks> LandmarkPositions(const FieldModel& field);
 
 /// The line segments vision reports (21 on the 2011 field): touch lines, goal lines, halfway
-/// line, penalty lines and the centre-ring chords.
+/// line, penalty lines and the centre-ring chords, at z 0.
 std::vector<LineSegment> FieldLines(const FieldModel& field);
 
 }  // namespace referee

@@ -1,7 +1,6 @@
 #include "referee/push_recovery.h"
 
 #include <cmath>
-#include <memory>
 #include <numbers>
 
 #include "agent/walk/trajectories.h"
@@ -10,6 +9,7 @@
 #include "core/random.h"
 #include "referee/simulation.h"
 #include "referee/single_robot.h"
+#include "referee/solo_walker.h"
 #include "referee/speed_run.h"
 
 namespace referee {
@@ -34,13 +34,7 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
   const double force_n =
       config.push_force_n + push_rng.Uniform(-config.push_force_jitter_n, config.push_force_jitter_n);
 
-  agent::WalkerConfig walker_config;
-  walker_config.walk = walk;
-  auto walker_owned = std::make_unique<agent::Walker>(walker_config);
-  agent::Walker* walker = walker_owned.get();
-  const RobotId robot =
-      sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(walker_owned));
-  ParkBall(sim.mutable_world(), config.field);  // no ball on the field
+  const auto [robot, walker] = AddSoloWalker(sim, config.field, walk, pose);
   const auto step = agent::walk::DirectionalStep(walk, config.walk_direction_deg);
   walker->SetCommand(agent::WalkCommand{step.x_mm, step.y_mm, 0.0});
 

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <memory>
 #include <numbers>
 
 #include "agent/walk/trajectories.h"
@@ -10,6 +9,7 @@
 #include "core/error.h"
 #include "referee/simulation.h"
 #include "referee/single_robot.h"
+#include "referee/solo_walker.h"
 
 namespace referee {
 
@@ -36,13 +36,7 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
   const RobotPose pose = JitteredCentrePose(config.seed, "speed/start-jitter",
                                             config.jitter_position_m, config.jitter_heading_deg);
 
-  agent::WalkerConfig walker_config;
-  walker_config.walk = walk;
-  auto walker_owned = std::make_unique<agent::Walker>(walker_config);
-  agent::Walker* walker = walker_owned.get();
-  const RobotId robot =
-      sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(walker_owned));
-  ParkBall(sim.mutable_world(), config.field);  // no ball on the field
+  const auto [robot, walker] = AddSoloWalker(sim, config.field, walk, pose);
 
   const auto stand_cycles = static_cast<int64_t>(std::llround(config.stand_s / World::kStepS));
   const auto walk_cycles = static_cast<int64_t>(std::llround(config.walk_s / World::kStepS));

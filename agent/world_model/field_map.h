@@ -4,11 +4,8 @@
 // grid for the localiser's line measurements. A model value: built once (a few ms) and shared,
 // read-only, by every agent on the same field (std::shared_ptr<const FieldMap>).
 //
-// Values copied into the project from rcssserver3d 0.6.5 (R065 naosoccersim.rb, soccer.rsg,
-// goal.rsg) as tabulated in simspark-2011.md 3.1 (2011) and 3.2 (2012): corner flags F1L
-// (-L/2, +W/2, 0), F2L (-L/2, -W/2, 0), F1R (+L/2, +W/2, 0), F2R (+L/2, -W/2, 0); goal-post tops
-// G1L (-L/2, +g/2, h), G2L (-L/2, -g/2, h), G1R, G2R; 21 lines on the 2011 field. The landmark
-// names are global (field frame): the right team sees F1L at its own (+L/2, -W/2).
+// The geometry (dimensions, landmarks, lines) is agent/field_geometry.h, shared with the
+// referee's field model.
 //
 // Field frame: x toward the right team's goal, y left as seen by the left team, z up. Team frame:
 // the field frame for the left team, rotated by 180 deg (x, y -> -x, -y) for the right team, so
@@ -21,32 +18,21 @@
 #include <memory>
 #include <vector>
 
+#include "agent/field_geometry.h"
 #include "agent/percept.h"
 
 namespace agent::world_model {
 
-/// The field's dimensions as the agent knows them.
-struct FieldDims {
-  double length_m = 21.0;                    ///< along x
-  double width_m = 14.0;                     ///< along y
-  double goal_width_m = 2.1;                 ///< between the posts
-  double goal_height_m = 0.8;                ///< goal-post top landmarks
-  double penalty_depth_m = 1.8;              ///< drawn penalty line from the goal line
-  double drawn_penalty_half_width_m = 1.95;  ///< 2011 drew the stubs at |y| = 1.95 (a bug)
-  double centre_circle_radius_m = 1.8;       ///< drawn as a polygon
-  int centre_circle_segments = 10;
-  bool operator==(const FieldDims&) const = default;
-};
+/// The agent's names for the shared field geometry (agent/field_geometry.h).
+using FieldDims = FieldGeometry;
+using Segment2 = FieldLine;
+using agent::FieldLandmarks;
+using agent::FieldLines;
 
 /// The 2011 competition field (21 x 14 m).
-FieldDims FieldDims2011();
+inline FieldDims FieldDims2011() { return FieldGeometry2011(); }
 /// The 2012 field (30 x 20 m, circle 2.0, true penalty lines at +-3.0).
-FieldDims FieldDims2012();
-
-struct Segment2 {
-  Eigen::Vector2d begin_m = Eigen::Vector2d::Zero();
-  Eigen::Vector2d end_m = Eigen::Vector2d::Zero();
-};
+inline FieldDims FieldDims2012() { return FieldGeometry2012(); }
 
 /// A field-frame point in the team frame of `side` (and back: the map is its own inverse).
 inline Eigen::Vector2d FieldToTeam(Side side, const Eigen::Vector2d& p) {
@@ -56,14 +42,8 @@ inline Eigen::Vector3d FieldToTeam(Side side, const Eigen::Vector3d& p) {
   return side == Side::kLeft ? p : Eigen::Vector3d(-p.x(), -p.y(), p.z());
 }
 
-/// Landmark positions in the field frame, in Landmark order.
-std::array<Eigen::Vector3d, kNumLandmarks> FieldLandmarks(const FieldDims& dims);
-
 /// Landmark positions in the team frame of `side`, in Landmark order.
 std::array<Eigen::Vector3d, kNumLandmarks> TeamLandmarks(const FieldDims& dims, Side side);
-
-/// The line segments vision reports (field frame; the set is symmetric under the team mirror).
-std::vector<Segment2> FieldLines(const FieldDims& dims);
 
 /// Distance from a point to a segment.
 double SegmentDistance(const Segment2& segment, const Eigen::Vector2d& p);

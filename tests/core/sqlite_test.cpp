@@ -1,7 +1,5 @@
 #include "core/sqlite.h"
 
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <filesystem>
@@ -10,26 +8,11 @@
 #include <string>
 
 #include "core/error.h"
+#include "tests/support/temp_dir.h"
 
 namespace {
 
-// A fresh directory per test case, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ =
-        std::filesystem::temp_directory_path() /
-        ("holowalk_sqlite_test_" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::TempDir;
 
 using namespace std::string_literals;
 // Text with a tab, quotes and an embedded NUL byte.
@@ -45,7 +28,7 @@ const core::Migration kMigrations[] = {
 }  // namespace
 
 TEST_CASE("values of every type survive a round trip through a file", "[sqlite]") {
-  TempDir dir;
+  TempDir dir("sqlite");
   const std::string path = dir.File("round.db");
   const core::Blob blob{{std::byte{0}, std::byte{1}, std::byte{0xff}}};
   const std::uint64_t big_seed = 0xfedcba9876543210ULL;  // above INT64_MAX
@@ -102,7 +85,7 @@ TEST_CASE("named parameters, optional values and reuse of a statement", "[sqlite
 }
 
 TEST_CASE("a transaction guard rolls back when an exception leaves its scope", "[sqlite]") {
-  TempDir dir;
+  TempDir dir("sqlite");
   core::Database db(dir.File("tx.db"));
   db.Execute("CREATE TABLE t (x INTEGER)");
   {
@@ -128,7 +111,7 @@ TEST_CASE("a transaction guard rolls back when an exception leaves its scope", "
 }
 
 TEST_CASE("file databases run in WAL mode and memory ones do not pretend to", "[sqlite]") {
-  TempDir dir;
+  TempDir dir("sqlite");
   const std::string path = dir.File("wal.db");
   core::Database db(path);
   CHECK(db.JournalMode() == "wal");
@@ -146,7 +129,7 @@ TEST_CASE("file databases run in WAL mode and memory ones do not pretend to", "[
 }
 
 TEST_CASE("migrations bring a schema up to date once and keep user_version", "[sqlite]") {
-  TempDir dir;
+  TempDir dir("sqlite");
   const std::string path = dir.File("migrate.db");
   {
     core::Database db(path);
@@ -189,7 +172,7 @@ TEST_CASE("a store newer than the build is refused", "[sqlite]") {
 }
 
 TEST_CASE("errors name the database file and the SQL that failed", "[sqlite]") {
-  TempDir dir;
+  TempDir dir("sqlite");
   const std::string path = dir.File("errors.db");
   core::Database db(path);
   try {

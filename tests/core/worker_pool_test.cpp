@@ -18,25 +18,13 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/temp_dir.h"
+
 namespace {
 
 const std::string kWorker = HOLOWALK_FAKE_WORKER;
 
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("holowalk_pool_test_" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::TempDir;
 
 core::WorkerJob Job(std::vector<std::string> args, std::string stdin_text = "",
                     double deadline_s = 0.0) {
@@ -173,7 +161,7 @@ TEST_CASE("a crashing worker is retried, then reported as failed", "[pool]") {
 }
 
 TEST_CASE("a worker that crashes once succeeds on its retry", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   const auto results = RunAll(TestConfig(1, 3), {Job({"crash-times", "1", dir.File("count")})});
   REQUIRE(results.size() == 1);
   CHECK(results[0].status == core::JobStatus::kOk);
@@ -183,7 +171,7 @@ TEST_CASE("a worker that crashes once succeeds on its retry", "[pool]") {
 }
 
 TEST_CASE("a hanging worker is killed at its deadline with its whole process group", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   const std::string pid_file = dir.File("pids");
   const auto start = std::chrono::steady_clock::now();
   const auto results = RunAll(TestConfig(1, 1), {Job({"hang", pid_file}, "", 0.5)});
@@ -206,7 +194,7 @@ TEST_CASE("a hanging worker is killed at its deadline with its whole process gro
 }
 
 TEST_CASE("a grandchild left behind by a finished worker does not outlive the job", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   const std::string pid_file = dir.File("pids");
   const auto results = RunAll(TestConfig(1, 1), {Job({"leave", pid_file})});
   REQUIRE(results.size() == 1);
@@ -267,7 +255,7 @@ TEST_CASE("a program that cannot start is reported, not thrown", "[pool]") {
 }
 
 TEST_CASE("the stop flag cancels running jobs and starts no new ones", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   std::atomic<bool> stop{false};
   core::WorkerPoolConfig config = TestConfig(2, 3);
   config.stop = &stop;
@@ -300,7 +288,7 @@ TEST_CASE("the stop flag cancels running jobs and starts no new ones", "[pool]")
 }
 
 TEST_CASE("workers are killed when the result callback throws", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   const std::string pid_file = dir.File("pids");
   std::vector<core::WorkerJob> jobs = {Job({"hang", pid_file}), Job({"sleep", "0.3"})};
   core::WorkerPool pool(TestConfig(2, 1));
@@ -356,7 +344,7 @@ TEST_CASE("the pool works when this process runs with stdin closed", "[pool]") {
 }
 
 TEST_CASE("a record the caller rejects is retried like any infrastructure failure", "[pool]") {
-  TempDir dir;
+  TempDir dir("pool");
   core::WorkerPoolConfig config = TestConfig(1, 3);
   // The first run of this worker crashes and the second prints "ok after 1 crashes"; reject
   // that record, so the third attempt ("ok after 2 crashes") is the one accepted.

@@ -7,6 +7,7 @@
 
 #include "referee/physics_bench.h"
 #include "referee/world.h"
+#include "tests/support/world_test_support.h"
 
 using referee::PhysicsProfileKind;
 using referee::RobotPose;
@@ -15,8 +16,8 @@ namespace bench = referee::bench;
 
 namespace {
 
-constexpr std::array<PhysicsProfileKind, 2> kProfiles = {PhysicsProfileKind::kFaithful,
-                                                         PhysicsProfileKind::kFast};
+using test_support::Steps;
+constexpr auto kProfiles = test_support::kBothProfiles;
 constexpr uint64_t kSeed = 11;
 
 void ControlAll(World& world, const std::vector<referee::RobotId>& ids,
@@ -24,8 +25,6 @@ void ControlAll(World& world, const std::vector<referee::RobotId>& ids,
   for (const auto id : ids)
     world.SetJointVelocities(id, bench::PControl(target, world.Readings(id).joint_rad));
 }
-
-int Steps(double seconds) { return static_cast<int>(std::lround(seconds / World::kStepS)); }
 
 struct StandResult {
   double settled_z = 0;

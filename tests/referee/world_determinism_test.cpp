@@ -6,6 +6,7 @@
 
 #include "referee/physics_bench.h"
 #include "referee/world.h"
+#include "tests/support/world_test_support.h"
 
 using referee::PhysicsProfileKind;
 using referee::RobotPose;
@@ -35,7 +36,7 @@ uint64_t MixedScenarioHash(PhysicsProfileKind profile, double seconds, uint64_t 
     const Eigen::Vector3d p = poses[pile[k]].torso_position_m;
     world.SetExternalForce(ids[pile[k]], -15.0 * Eigen::Vector3d(p.x(), p.y(), 0).normalized());
   }
-  const auto steps = static_cast<int>(std::lround(seconds / World::kStepS));
+  const int steps = test_support::Steps(seconds);
   for (int s = 0; s < steps; ++s) {
     if (s == 25) world.SetBall(world.Ball().position_m, Eigen::Vector3d(0.8, 0.5, 0));
     for (size_t i = 0; i < ids.size(); ++i) {

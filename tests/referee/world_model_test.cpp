@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "referee/physics_bench.h"
 #include "referee/world.h"
+#include "tests/support/world_test_support.h"
 
 using agent::Body;
 using agent::Joint;
@@ -18,13 +19,11 @@ namespace bench = referee::bench;
 
 namespace {
 
-const std::array<PhysicsProfileKind, 2> kProfiles = {PhysicsProfileKind::kFaithful,
-                                                     PhysicsProfileKind::kFast};
+constexpr auto kProfiles = test_support::kBothProfiles;
 
 void HoldPose(World& world, referee::RobotId id, const agent::JointArray<double>& target,
               double seconds) {
-  const auto steps = static_cast<int>(std::lround(seconds / World::kStepS));
-  for (int s = 0; s < steps; ++s) {
+  for (int s = 0; s < test_support::Steps(seconds); ++s) {
     world.SetJointVelocities(id, bench::PControl(target, world.Readings(id).joint_rad));
     world.Step();
   }
