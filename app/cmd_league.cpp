@@ -1,5 +1,6 @@
-// holowalk league run|resume|status: round-robin and gauntlet leagues of games played by worker
-// processes, stored game by game in SQLite (DESIGN 6.5, 7, 9).
+// holowalk league run|resume|status|collect: round-robin and gauntlet leagues of games played by
+// worker processes, here or on a Slurm cluster (--backend slurm), stored game by game in SQLite
+// (DESIGN 6.5, 7, 9).
 
 #include <signal.h>
 
@@ -9,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -64,6 +66,16 @@ struct LeagueOptions {
   std::optional<std::string> worker;
   int standings_every = 10;
   double progress_interval_s = 10.0;
+  // Back-end.
+  std::string backend = league::kBackendLocal;
+  int max_running = 0;
+  std::string partition;
+  std::string time_limit;
+  std::vector<std::string> sbatch_options;
+  std::string results;
+  double slurm_poll_interval_s = 0.2;
+  double slurm_lost_grace_s = 3.0;
+  double slurm_status_interval_s = 10.0;
 };
 
 std::string SelfExecutable() {
@@ -94,6 +106,28 @@ void Play(league::LeagueStore& store, const LeagueOptions& o) {
   run.standings_every = o.standings_every;
   run.progress_interval_s = o.progress_interval_s;
   run.stop = &g_stop;
+  run.backend = o.backend;
+  run.slurm.max_running = o.max_running;
+  run.slurm.partition = o.partition;
+  run.slurm.time_limit = o.time_limit;
+  run.slurm.sbatch_args = o.sbatch_options;
+  run.results_dir = o.results;
+  run.task_runner = SelfExecutable();
+  run.slurm_poll_interval_s = o.slurm_poll_interval_s;
+  run.slurm_lost_grace_s = o.slurm_lost_grace_s;
+  run.slurm_status_interval_s = o.slurm_status_interval_s;
+  if (o.max_running < 0)
+    throw core::UsageError("--max-running {} is not accepted; >= 1, or 0 for no limit", o.max_running);
+  if (o.backend != league::kBackendSlurm && o.backend != league::kBackendLocal)
+    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", o.backend);
+  if (o.backend == league::kBackendLocal) {
+    const auto queued = store.OpenSlurmTasks();
+    if (!queued.empty())
+      std::cerr << fmt::format(
+          "Note: {} game(s) were submitted to Slurm by an earlier session and have no result "
+          "yet; they are played here again. `--backend slurm` would wait for them instead.\n",
+          queued.size());
+  }
   league::RunSummary summary;
   {
     StopSignals signals;
@@ -169,10 +203,53 @@ void Status(const LeagueOptions& o) {
       c.aborted, c.failed, c.missing() + c.failed);
   std::cout << league::StandingsLine(league::AgentRecords(games, info.config.agents), c.finished())
             << "\n";
+  if (store.HasSlurmTable()) {
+    const auto queued = store.OpenSlurmTasks();
+    if (!queued.empty())
+      std::cout << fmt::format("{} Slurm task(s) submitted for games without a result yet\n",
+                               queued.size());
+  }
+}
+
+void Collect(const LeagueOptions& o) {
+  league::LeagueStore store = league::LeagueStore::Open(o.db, /*read_only=*/false);
+  const std::string dir = o.results.empty() ? league::ResultsDirFor(o.db) : o.results;
+  if (!std::filesystem::is_directory(dir))
+    throw core::UsageError("`{}`: no results directory; give the one the league used with --results", dir);
+  const league::CollectSummary c = league::CollectResults(store, dir);
+  const league::StoreCounts counts = store.Counts();
+  std::cout << fmt::format(
+      "Collected {}: {} result(s) merged, {} already stored, {} failed attempt(s) (not "
+      "results), {} rejected; the store has {}/{} games finished\n",
+      dir, c.merged, c.already, c.unusable, c.rejected.size(), counts.finished(), counts.scheduled);
+  for (const auto& r : c.rejected) std::cout << "  rejected " << r << "\n";
+  std::cout.flush();
+  if (!c.rejected.empty())
+    throw core::RuntimeError("{} result file(s) in `{}` do not answer this league's schedule "
+                             "(listed above); they were not merged",
+                             c.rejected.size(), dir);
 }
 
 void AddPlayOptions(CLI::App* cmd, LeagueOptions& o) {
   cmd->add_option("--jobs", o.jobs, "Games at once (default: the file's `jobs`; 0: one per core)");
+  cmd->add_option("--backend", o.backend, "Where the games run: local (worker processes here) or "
+                                          "slurm (an array job on a Slurm cluster)")
+      ->capture_default_str();
+  cmd->add_option("--max-running", o.max_running,
+                  "Slurm: at most this many games running at once (array throttle %N; 0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--partition", o.partition, "Slurm: partition (default: the cluster's default)");
+  cmd->add_option("--time-limit", o.time_limit,
+                  "Slurm: time limit of one game task, as sbatch --time takes it (default: from "
+                  "the league's game_deadline_s)");
+  cmd->add_option("--sbatch-option", o.sbatch_options,
+                  "Slurm: an extra sbatch option, e.g. --sbatch-option=--qos=long (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--results", o.results,
+                  "Slurm: results directory on a file system the nodes share (default: DB.results)");
+  cmd->add_option("--slurm-poll-interval", o.slurm_poll_interval_s, "")->group("");
+  cmd->add_option("--slurm-lost-grace", o.slurm_lost_grace_s, "")->group("");
+  cmd->add_option("--slurm-status-interval", o.slurm_status_interval_s, "")->group("");
   cmd->add_option("--standings-every", o.standings_every, "Print the standings every N games (0: never)")
       ->capture_default_str();
   // Hidden: tests run a stand-in worker; and a shorter progress interval.
@@ -203,6 +280,12 @@ void AddLeague(CLI::App& root) {
   auto* status = league->add_subcommand("status", "Games done, to play, and the standings");
   status->add_option("--db", options->db, "League store")->capture_default_str();
   status->callback([options] { Status(*options); });
+
+  auto* collect = league->add_subcommand(
+      "collect", "Merge a Slurm league's result files into its store (idempotent)");
+  collect->add_option("--db", options->db, "League store")->capture_default_str();
+  collect->add_option("--results", options->results, "Results directory (default: DB.results)");
+  collect->callback([options] { Collect(*options); });
 }
 
 CommandRegistrar registrar(40, AddLeague);

@@ -1,5 +1,6 @@
 #include "league/runner.h"
 
+#include <filesystem>
 #include <map>
 #include <optional>
 
@@ -78,9 +79,22 @@ class Session {
                              core::ProgressPrinter::SteadyClock()()),
         core::ProgressPrinter::SteadyClock(), options_.progress_interval_s);
     progress_ = &progress;
-    log_ << fmt::format("League \"{}\": {} games scheduled, {} to play, {} at once ({})\n",
-                        info_.config.name, before.scheduled, to_play.size(),
-                        core::WorkerPool(PoolConfig(1)).jobs(), store_.path());
+    const bool slurm = options_.backend == kBackendSlurm;
+    const std::string results_dir =
+        options_.results_dir.empty() ? ResultsDirFor(store_.path()) : options_.results_dir;
+    if (slurm) {
+      log_ << fmt::format(
+          "League \"{}\": {} games scheduled, {} to play, on Slurm ({}; results in {}) ({})\n",
+          info_.config.name, before.scheduled, to_play.size(),
+          options_.slurm.max_running > 0
+              ? fmt::format("at most {} running", options_.slurm.max_running)
+              : std::string("no limit on running tasks"),
+          results_dir, store_.path());
+    } else {
+      log_ << fmt::format("League \"{}\": {} games scheduled, {} to play, {} at once ({})\n",
+                          info_.config.name, before.scheduled, to_play.size(),
+                          core::WorkerPool(PoolConfig(1)).jobs(), store_.path());
+    }
 
     // A record that does not parse or answers another game is an infrastructure failure: the
     // pool's record_problem hook rejects it, so the pool retries it like a crash.
@@ -94,13 +108,22 @@ class Session {
       by_tag[job.tag] = &g;
       jobs.push_back(std::move(job));
     }
-    core::WorkerPoolConfig pool_config = PoolConfig(options_.max_attempts);
-    pool_config.record_problem = [&](const core::WorkerJob& job, std::string_view record) {
+    const auto record_problem = [&](const core::WorkerJob& job, std::string_view record) {
       return RecordProblem(*by_tag.at(job.tag), record);
     };
-    core::WorkerPool pool(pool_config);
-    const core::PoolSummary ps = pool.Run(jobs, [&](const core::JobResult& jr) {
+    const auto on_result = [&](const core::JobResult& jr) {
       const ScheduledGame& game = *by_tag.at(jr.tag);
+      if (slurm && jr.status != core::JobStatus::kCancelled &&
+          store_.database()
+                  .QueryInt64("SELECT COUNT(*) FROM result WHERE game_id = ? AND status != 'failed'",
+                              game.game_id)
+                  .value_or(0) > 0) {
+        // Merged meanwhile by `league collect`: the store keeps the first result.
+        log_ << fmt::format("Game {} was merged meanwhile (league collect); kept as stored\n",
+                            game.game_id + 1);
+        if (progress_) progress_->Add();
+        return;
+      }
       std::vector<std::string> failures;
       // A game failed in an earlier session starts afresh with its earlier attempts noted.
       if (const auto& row = rows_[row_index_.at(game.game_id)]; row.result)
@@ -109,6 +132,7 @@ class Session {
       switch (jr.status) {
         case core::JobStatus::kCancelled:
           ++summary_.cancelled;
+          if (slurm) store_.DropSlurmTasks(game.game_id);  // cancelled: nothing to wait for
           return;
         case core::JobStatus::kFailed:
           if (!jr.stderr_tail.empty())
@@ -130,7 +154,48 @@ class Session {
           break;
       }
       Store(FromRecord(game, ParseGameRecord(jr.record), jr.record, jr.attempts, failures));
-    });
+    };
+    core::PoolSummary ps;
+    if (slurm) {
+      core::SlurmPoolConfig sc;
+      sc.slurm = options_.slurm;
+      sc.results_dir = results_dir;
+      sc.task_runner = options_.task_runner;
+      sc.job_name = "holowalk-league";
+      sc.key_prefix = kGameKeyPrefix;
+      sc.default_deadline_s = options_.game_deadline_s;
+      sc.max_attempts = std::max(1, options_.max_attempts);
+      sc.record_problem = record_problem;
+      sc.poll_interval_s = options_.slurm_poll_interval_s;
+      sc.lost_grace_s = options_.slurm_lost_grace_s;
+      sc.stop = options_.stop;
+      sc.status = [&](const std::string& line) { log_ << line << "\n"; };
+      sc.status_interval_s = options_.slurm_status_interval_s;
+      std::vector<core::SlurmTask> known;
+      for (const auto& t : store_.OpenSlurmTasks())
+        known.push_back(core::SlurmTask{static_cast<std::uint64_t>(t.game_id), t.attempt, t.job_id});
+      if (!known.empty())
+        log_ << fmt::format("Slurm: {} task(s) submitted earlier for games without a result; "
+                            "waiting for those still queued or running\n",
+                            known.size());
+      ps = core::SlurmPool(sc).Run(jobs, on_result, known,
+                                   [&](const std::vector<core::SlurmTask>& tasks) {
+                                     std::vector<SlurmTaskRow> rows;
+                                     for (const auto& t : tasks)
+                                       rows.push_back(SlurmTaskRow{
+                                           t.job_id, static_cast<std::int64_t>(t.tag), t.attempt, ""});
+                                     store_.AddSlurmTasks(rows);
+                                     log_ << fmt::format("Slurm: submitted {} task(s) as array job {}\n",
+                                                         tasks.size(),
+                                                         tasks.front().job_id.substr(
+                                                             0, tasks.front().job_id.find('_')));
+                                   });
+    } else {
+      core::WorkerPoolConfig pool_config = PoolConfig(options_.max_attempts);
+      pool_config.record_problem = record_problem;
+      core::WorkerPool pool(pool_config);
+      ps = pool.Run(jobs, on_result);
+    }
     summary_.cancelled += ps.not_started;
     if (ps.stopped) summary_.interrupted = true;
     if (Stopped()) {
@@ -224,7 +289,82 @@ std::vector<std::string> GameArgv(const std::string& worker, const ScheduledGame
 
 RunSummary RunLeague(LeagueStore& store, const RunOptions& options, std::ostream& log) {
   if (options.worker.empty()) throw core::UsageError("no worker executable given for the games");
+  if (options.backend != kBackendLocal && options.backend != kBackendSlurm)
+    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", options.backend);
+  if (options.backend == kBackendSlurm && options.task_runner.empty())
+    throw core::UsageError("the Slurm back-end needs the holowalk executable for its tasks");
   return Session(store, options, log).Run();
+}
+
+std::string ResultsDirFor(const std::string& db_path) { return db_path + ".results"; }
+
+CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir) {
+  CollectSummary summary;
+  const LeagueInfo info = store.Info();
+  std::map<std::int64_t, GameRow> rows;
+  for (auto& row : store.Games()) rows[row.game.game_id] = row;
+  std::vector<std::string> bad;
+  const auto files = core::ReadSlurmResults(results_dir, kGameKeyPrefix, &bad);
+  for (const auto& b : bad) summary.rejected.push_back(b);
+  std::vector<GameResult> to_write;
+  std::map<std::int64_t, bool> taken;  // games given a result by this collect
+  for (const auto& f : files) {
+    const std::string name = std::filesystem::path(f.path).filename().string();
+    const auto reject = [&](const std::string& why) {
+      summary.rejected.push_back(fmt::format("{}: {}", name, why));
+    };
+    const std::int64_t game_id = static_cast<std::int64_t>(f.tag);
+    if (f.key != fmt::format("{}{}", kGameKeyPrefix, f.tag)) {
+      reject(fmt::format("key \"{}\" does not name game {}", f.key, f.tag));
+      continue;
+    }
+    if (!name.starts_with(f.key + ".")) {
+      reject(fmt::format("the file name does not match its key \"{}\"", f.key));
+      continue;
+    }
+    const auto it = rows.find(game_id);
+    if (it == rows.end()) {
+      reject(fmt::format("game id {} is not in the schedule ({} games)", game_id, rows.size()));
+      continue;
+    }
+    const ScheduledGame& game = it->second.game;
+    const bool ended = f.launch_error.empty() && !f.timed_out && f.term_signal == 0;
+    const bool physics_exit = ended && f.exit_code == core::kWorkerExitPhysics;
+    if (!ended || (f.exit_code != 0 && !physics_exit)) {
+      ++summary.unusable;  // a failed attempt: history, not a result
+      continue;
+    }
+    GameResult result;
+    try {
+      const GameRecord rec = ParseGameRecord(f.record);
+      const std::string mismatch = RecordMismatch(rec, game.left, game.right, game.seed,
+                                                  info.config.half_seconds, info.config.profile);
+      if (!mismatch.empty()) {
+        reject(fmt::format("does not answer game {} of the schedule ({} vs {}, seed {}): {}",
+                           game_id, game.left, game.right, game.seed, mismatch));
+        continue;
+      }
+      result = FromRecord(game, rec, f.record, f.attempt, {});
+    } catch (const core::Error& e) {
+      if (!physics_exit) {
+        ++summary.unusable;  // the campaign retried it as an infrastructure failure
+        continue;
+      }
+      result = Failed(game, f.attempt, {}, f.record, f.wall_s);
+      result.status = kStatusAborted;
+      result.error = fmt::format("worker exited with the physics status {}", core::kWorkerExitPhysics);
+    }
+    const auto& row = it->second;
+    if ((row.result && row.result->status != kStatusFailed) || taken[game_id]) {
+      ++summary.already;
+      continue;
+    }
+    taken[game_id] = true;
+    to_write.push_back(result);
+  }
+  store.WriteResults(to_write);
+  summary.merged = static_cast<std::int64_t>(to_write.size());
+  return summary;
 }
 
 }  // namespace league

@@ -8,6 +8,15 @@
 //                    version or does not answer the game asked: retried, then stored as failed
 // A set stop flag (Ctrl-C) kills the games in flight, stores nothing for them, and returns;
 // everything finished before is already stored, and `league resume` plays the rest.
+//
+// Back-ends: `local` (core::WorkerPool, `jobs` at once) or `slurm` (core::SlurmPool): the games
+// still to play go to the cluster as one array job, one task per game, each running the same
+// worker command and leaving its record as a result file RESULTS/game-ID.JOBID_TASK.json; this
+// process merges each into the store as it appears (the store keeps one writer). The submitted
+// task ids are stored (slurm_task), so a resume after this process died waits for the games
+// still queued or running and takes the finished ones from their files without playing them
+// again. A stop flag cancels the league's tasks (scancel). CollectResults merges result files
+// by hand (`league collect`).
 
 #include <atomic>
 #include <cstdint>
@@ -15,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/slurm.h"
 #include "league/store.h"
 
 namespace league {
@@ -27,7 +37,20 @@ struct RunOptions {
   int standings_every = 10;        ///< print the standings line every this many games (0: never)
   double progress_interval_s = 10.0;
   const std::atomic<bool>* stop = nullptr;
+  // Back-end.
+  std::string backend = "local";   ///< "local" or "slurm"
+  core::SlurmSettings slurm;       ///< partition, time limit, throttle, extra sbatch options
+  std::string results_dir;         ///< slurm: result files; empty: ResultsDirFor(store path)
+  std::string task_runner;         ///< slurm: the holowalk executable serving `slurm-task`
+  double slurm_poll_interval_s = 0.2;
+  double slurm_lost_grace_s = 3.0;
+  double slurm_status_interval_s = 10.0;
 };
+
+inline constexpr const char* kBackendLocal = "local";
+inline constexpr const char* kBackendSlurm = "slurm";
+/// Prefix of the result-file keys of a league's games ("game-12").
+inline constexpr const char* kGameKeyPrefix = "game-";
 
 struct RunSummary {
   std::int64_t ok = 0;       ///< stored in this session
@@ -44,6 +67,22 @@ std::vector<std::string> GameArgv(const std::string& worker, const ScheduledGame
 
 /// Plays every game the store still lacks (none, failed), logging progress to `log`.
 RunSummary RunLeague(LeagueStore& store, const RunOptions& options, std::ostream& log);
+
+/// The Slurm results directory of a store: "F.results" next to the database file F.
+std::string ResultsDirFor(const std::string& db_path);
+
+struct CollectSummary {
+  std::int64_t merged = 0;      ///< new results written to the store
+  std::int64_t already = 0;     ///< files of games that already had a final result
+  std::int64_t unusable = 0;    ///< failed attempts (crash, timeout, no record): not merged
+  std::vector<std::string> rejected;  ///< files that do not answer the schedule, with why
+};
+
+/// Merges the result files in `results_dir` into the store in one transaction: each valid
+/// record of a game without a final result becomes its result; a file whose game id is not in
+/// the schedule, or whose record's seed, agents or settings differ from the scheduled game's,
+/// is rejected and reported. Idempotent: collecting twice merges nothing the second time.
+CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir);
 
 
 }  // namespace league

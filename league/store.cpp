@@ -52,8 +52,20 @@ CREATE TABLE result (
 );
 )sql";
 
-constexpr core::Migration kMigrations[] = {{1, kSchemaV1}};
-constexpr int kSchemaVersion = 1;
+// Version 2: the Slurm back-end's submitted tasks (one row per array task, i.e. per attempt),
+// so a resume finds the games still queued or running on the cluster.
+constexpr const char* kSchemaV2 = R"sql(
+CREATE TABLE slurm_task (
+  job_id TEXT PRIMARY KEY,
+  game_id INTEGER NOT NULL REFERENCES schedule (game_id),
+  attempt INTEGER NOT NULL,
+  submitted_utc TEXT NOT NULL
+);
+CREATE INDEX slurm_task_game ON slurm_task (game_id);
+)sql";
+
+constexpr core::Migration kMigrations[] = {{1, kSchemaV1}, {2, kSchemaV2}};
+constexpr int kSchemaVersion = 2;
 
 bool HasLeague(core::Database& db) {
   return db.QueryInt64("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'league'")
@@ -225,10 +237,9 @@ StoreCounts LeagueStore::Counts() {
   return c;
 }
 
-void LeagueStore::WriteResult(const GameResult& r) {
+void LeagueStore::InsertResult(const GameResult& r) {
   HOLOWALK_CHECK(r.status == kStatusOk || r.status == kStatusAborted || r.status == kStatusFailed,
                  "result status `{}`", r.status);
-  core::Transaction tx(db_);
   const auto existing =
       db_.QueryInt64("SELECT status = 'failed' FROM result WHERE game_id = ?", r.game_id);
   if (existing && *existing == 0) {
@@ -244,7 +255,57 @@ void LeagueStore::WriteResult(const GameResult& r) {
           r.left_set_hashes, r.right_set_hashes, r.build, r.telemetry, r.wall_s, r.simulated_s,
           r.real_time_factor, r.attempts, r.error, r.record,
           r.finished_utc.empty() ? UtcNow() : r.finished_utc);
+}
+
+void LeagueStore::WriteResult(const GameResult& r) {
+  core::Transaction tx(db_);
+  InsertResult(r);
   tx.Commit();
+}
+
+void LeagueStore::WriteResults(const std::vector<GameResult>& results) {
+  core::Transaction tx(db_);
+  for (const auto& r : results) InsertResult(r);
+  tx.Commit();
+}
+
+bool LeagueStore::HasSlurmTable() {
+  return db_.QueryInt64("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = "
+                        "'slurm_task'")
+             .value_or(0) > 0;
+}
+
+void LeagueStore::AddSlurmTasks(const std::vector<SlurmTaskRow>& tasks) {
+  core::Transaction tx(db_);
+  auto insert = db_.Prepare(
+      "INSERT OR REPLACE INTO slurm_task (job_id, game_id, attempt, submitted_utc) VALUES (?, ?, "
+      "?, ?)");
+  const std::string now = UtcNow();
+  for (const auto& t : tasks) {
+    insert.BindAll(t.job_id, t.game_id, t.attempt, t.submitted_utc.empty() ? now : t.submitted_utc);
+    insert.Run();
+    insert.Reset();
+  }
+  tx.Commit();
+}
+
+std::vector<SlurmTaskRow> LeagueStore::OpenSlurmTasks() {
+  std::vector<SlurmTaskRow> out;
+  if (!HasSlurmTable()) return out;
+  auto q = db_.Prepare(
+      "SELECT t.job_id, t.game_id, t.attempt, t.submitted_utc FROM slurm_task t LEFT JOIN result "
+      "r ON r.game_id = t.game_id WHERE r.game_id IS NULL ORDER BY t.game_id, t.attempt");
+  while (q.Step()) {
+    out.push_back(SlurmTaskRow{q.ColumnText(0), q.ColumnInt64(1),
+                               static_cast<int>(q.ColumnInt64(2)), q.ColumnText(3)});
+  }
+  return out;
+}
+
+void LeagueStore::DropSlurmTasks(std::int64_t game_id) {
+  db_.Run("DELETE FROM slurm_task WHERE game_id = ? AND game_id NOT IN (SELECT game_id FROM "
+          "result)",
+          game_id);
 }
 
 }  // namespace league

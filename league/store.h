@@ -11,6 +11,9 @@
 // Each result is written in its own transaction as it arrives, so a SIGKILL at any moment loses
 // at most the games in flight; the primary key rules out duplicates. A `failed` row
 // (infrastructure failures on every attempt) is replaced when a resume plays the game again.
+//   slurm_task (schema 2) every array task the Slurm back-end submitted: job id ("4711_3"),
+//             game id, attempt, submission time; a resume waits for those of games without a
+//             result instead of submitting them again. Stores of schema 1 are upgraded on open.
 
 #include <cstdint>
 #include <optional>
@@ -71,6 +74,14 @@ struct StoreCounts {
   std::int64_t finished() const { return ok + aborted; }
 };
 
+/// A game's attempt submitted to Slurm.
+struct SlurmTaskRow {
+  std::string job_id;
+  std::int64_t game_id = 0;
+  int attempt = 1;
+  std::string submitted_utc;
+};
+
 class LeagueStore {
  public:
   /// Creates the store with the league row and its whole schedule, in one transaction. A file
@@ -88,12 +99,22 @@ class LeagueStore {
   StoreCounts Counts();
   /// Writes one result in its own transaction (replacing a `failed` row, never another).
   void WriteResult(const GameResult& result);
+  /// Writes many results in one transaction (all or none).
+  void WriteResults(const std::vector<GameResult>& results);
+
+  /// Slurm tasks: record submissions; those of games still without a result; forget the tasks
+  /// of a game (cancelled) that has no result.
+  void AddSlurmTasks(const std::vector<SlurmTaskRow>& tasks);
+  std::vector<SlurmTaskRow> OpenSlurmTasks();
+  void DropSlurmTasks(std::int64_t game_id);
+  bool HasSlurmTable();
 
   const std::string& path() const { return db_.path(); }
   core::Database& database() { return db_; }
 
  private:
   explicit LeagueStore(core::Database db) : db_(std::move(db)) {}
+  void InsertResult(const GameResult& result);  ///< inside the caller's transaction
   core::Database db_;
 };
 

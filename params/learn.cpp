@@ -309,6 +309,8 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   pool_config.default_deadline_s = deadline;
   pool_config.max_attempts = config.max_attempts;
   pool_config.stop = config.stop;
+  if (config.backend != "local" && config.backend != "slurm")
+    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", config.backend);
   pool_config.record_problem = [](const core::WorkerJob& job, std::string_view record) {
     try {
       const auto r = RecordFromJson(json::parse(record));
@@ -320,6 +322,30 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     }
   };
   core::WorkerPool pool(pool_config);
+  const bool slurm = config.backend == "slurm";
+  core::SlurmPoolConfig slurm_config;
+  if (slurm) {
+    if (config.task_runner.empty())
+      throw core::UsageError("the Slurm back-end needs the holowalk executable for its tasks");
+    slurm_config.slurm = config.slurm;
+    slurm_config.results_dir =
+        config.results_dir.empty() ? config.db_path + ".results" : config.results_dir;
+    slurm_config.task_runner = config.task_runner;
+    slurm_config.job_name = "holowalk-learn";
+    slurm_config.default_deadline_s = deadline;
+    slurm_config.max_attempts = config.max_attempts;
+    slurm_config.record_problem = pool_config.record_problem;
+    slurm_config.poll_interval_s = config.slurm_poll_interval_s;
+    slurm_config.lost_grace_s = config.slurm_lost_grace_s;
+    slurm_config.stop = config.stop;
+    slurm_config.ledger = true;  // a resume waits for the evaluations still queued or running
+    log << fmt::format("learn: evaluations run on Slurm, one array job per generation{}; "
+                       "results in {}\n",
+                       config.slurm.max_running > 0
+                           ? fmt::format(" (at most {} running)", config.slurm.max_running)
+                           : std::string(),
+                       slurm_config.results_dir);
+  }
 
   core::ProgressConfig progress_config;
   progress_config.unit = "evaluations";
@@ -354,7 +380,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     std::vector<EvaluationRecord> records(candidates.size());
     std::vector<int> attempts(candidates.size(), 0);
     int failed = 0;
-    const auto pool_summary = pool.Run(worker_jobs, [&](const core::JobResult& result) {
+    const auto on_result = [&](const core::JobResult& result) {
       attempts[result.index] = result.attempts;
       const auto& job = jobs[result.index];
       if (result.status == core::JobStatus::kOk) {
@@ -376,7 +402,15 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
         records[result.index] = AllFallenRecord(task, job, "failed", why);
       }
       progress.Add();
-    });
+    };
+    core::PoolSummary pool_summary;
+    if (slurm) {
+      core::SlurmPoolConfig generation_config = slurm_config;
+      generation_config.key_prefix = fmt::format("gen-{}-cand-", g);
+      pool_summary = core::SlurmPool(generation_config).Run(worker_jobs, on_result);
+    } else {
+      pool_summary = pool.Run(worker_jobs, on_result);
+    }
     if (pool_summary.stopped) {
       summary.interrupted = true;
       log << fmt::format(

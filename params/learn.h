@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "core/slurm.h"
 #include "params/cmaes.h"
 #include "params/reward_weights.h"
 #include "params/task.h"
@@ -61,6 +62,16 @@ struct LearnConfig {
   /// Testing hook: raise SIGKILL right after committing this generation (1-based count).
   std::optional<int> kill_after_generations;
   double progress_interval_s = 10.0;
+  /// Back-end: "local" (the worker pool, `jobs` at once) or "slurm" (each generation's
+  /// evaluations as one array job, core/slurm.h; result files in `results_dir`, by default
+  /// DB.results, keyed "gen-G-cand-I"). The records, and so the run, are the same either way.
+  /// A resume takes the finished evaluations of the interrupted generation from their files.
+  std::string backend = "local";
+  core::SlurmSettings slurm;
+  std::string results_dir;
+  std::string task_runner;  ///< the holowalk executable serving `slurm-task`
+  double slurm_poll_interval_s = 0.2;
+  double slurm_lost_grace_s = 3.0;
 };
 
 struct LearnSummary {

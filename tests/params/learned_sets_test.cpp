@@ -1,0 +1,172 @@
+// Issue 5's checks on the committed learned parameter sets (params/sets/*.toml whose source is a
+// `holowalk learn` store under runs/learn/):
+// - each set is exactly the best candidate its store recorded, written into the task's start set;
+// - re-evaluating that candidate on its task (the task text stored with the run, so a later edit
+//   of params/tasks cannot change the check) with its recorded seed, trials and reward weights
+//   reproduces its recorded fitness bit for bit;
+// - the fidelity suite's walk-speed part for every learned set: the fast profile walks as far as
+//   the faithful one in each of the four directions (Table 2's), where neither falls.
+//   build/tests/params_learned_sets_test "[.slow]"   (10 trials per direction instead of 2)
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/sqlite.h"
+#include "params/evaluation.h"
+#include "params/parameter_set.h"
+#include "params/task.h"
+#include "referee/speed_run.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kRepo = fs::path(__FILE__).parent_path().parent_path().parent_path();
+constexpr std::string_view kLearnSource = "holowalk learn, store ";
+
+struct LearnedSet {
+  params::ParameterSet set;
+  fs::path store;
+};
+
+// Every shipped set written by `holowalk learn`, with the store its [meta] source names.
+std::vector<LearnedSet> LearnedSets() {
+  std::vector<LearnedSet> out;
+  for (const auto& entry : fs::directory_iterator(kRepo / "params" / "sets")) {
+    if (entry.path().extension() != ".toml") continue;
+    auto set = params::LoadParameterSetFile(entry.path());
+    if (set.meta.source.rfind(kLearnSource, 0) != 0) continue;
+    fs::path store = set.meta.source.substr(kLearnSource.size());
+    if (store.is_relative()) store = kRepo / store;
+    out.push_back({std::move(set), store});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const LearnedSet& a, const LearnedSet& b) { return a.set.meta.name < b.set.meta.name; });
+  return out;
+}
+
+// The canonical text of `set` with its walk replaced (every key, exact doubles).
+std::string WithWalk(params::ParameterSet set, const agent::walk::WalkParams& walk) {
+  set.walk = walk;
+  return params::SaveParameterSet(set);
+}
+
+}  // namespace
+
+TEST_CASE("every learned set is its store's best candidate and re-evaluates to its fitness",
+          "[params][learn][learned]") {
+  const auto sets = LearnedSets();
+  // The shipped sets of the paper's agents (issue 5) come from committed stores.
+  REQUIRE(!sets.empty());
+  for (const auto& learned : sets) {
+    CAPTURE(learned.set.meta.name, learned.store.string());
+    REQUIRE(fs::exists(learned.store));
+    core::DatabaseOptions options;
+    options.read_only = true;
+    core::Database db(learned.store.string(), options);
+    auto run = db.Prepare("SELECT task_text, task_origin, start_set FROM learn_run WHERE id = 1");
+    REQUIRE(run.Step());
+    const params::Task task = params::ParseTask(run.ColumnText(0), run.ColumnText(1));
+    const std::string start_set = run.ColumnText(2);
+    auto last = db.Prepare(
+        "SELECT best_so_far_generation, best_so_far_fitness, best_so_far_values FROM "
+        "learn_generation ORDER BY generation DESC LIMIT 1");
+    REQUIRE(last.Step());
+    const int64_t best_generation = last.ColumnInt64(0);
+    const double best_fitness = last.ColumnDouble(1);
+    const auto best_values = nlohmann::json::parse(last.ColumnText(2));
+
+    // The candidate that scored the best fitness, with its seed and its generation's weights.
+    auto candidate = db.Prepare(
+        "SELECT c.seed, c.values_json, c.fitness, g.weights_fw, g.weights_bw, g.weights_sw FROM "
+        "learn_candidate c JOIN learn_generation g USING (generation) WHERE c.generation = ? "
+        "ORDER BY c.fitness DESC LIMIT 1");
+    candidate.BindAll(best_generation);
+    REQUIRE(candidate.Step());
+    const auto values = nlohmann::json::parse(candidate.ColumnText(1));
+    CHECK(candidate.ColumnDouble(2) == best_fitness);
+    CHECK(values == best_values);
+
+    // The file holds exactly that candidate in the start set.
+    std::vector<double> vector;
+    for (const auto& key : task.Keys()) vector.push_back(values.at(key).get<double>());
+    const auto expected =
+        params::ApplyCandidate(task, params::LoadParameterSet(start_set).walk, vector);
+    CHECK(params::SaveParameterSet(learned.set) == WithWalk(learned.set, expected));
+
+    params::EvaluationJob job;
+    job.task = task.name;
+    job.seed = candidate.ColumnUint64(0);
+    job.trials = task.trials;
+    job.values.emplace();
+    for (const auto& [key, value] : values.items()) (*job.values)[key] = value.get<double>();
+    job.weights = params::RewardWeights{candidate.ColumnDouble(3), candidate.ColumnDouble(4),
+                                        candidate.ColumnDouble(5)};
+    const auto record = params::Evaluate(task, job);
+    CHECK(record.status == "ok");
+    CHECK(record.fitness == best_fitness);
+  }
+}
+
+namespace {
+
+struct DirectionSpeeds {
+  double speed_m_s = 0;
+  int falls = 0;
+};
+
+DirectionSpeeds MeanSpeed(referee::PhysicsProfileKind profile, const agent::walk::WalkParams& walk,
+                          double direction_deg, int trials) {
+  DirectionSpeeds out;
+  for (int t = 0; t < trials; ++t) {
+    referee::SpeedTrialConfig c;
+    c.profile = profile;
+    c.seed = 5000 + static_cast<uint64_t>(t);
+    c.direction_deg = direction_deg;
+    c.walk_s = 10.0;
+    const auto r = referee::RunSpeedTrial(c, walk);
+    REQUIRE_FALSE(r.physics_failure);
+    out.speed_m_s += r.speed_m_s / trials;
+    out.falls += r.fell() ? 1 : 0;
+  }
+  return out;
+}
+
+void CheckLearnedSpeedFidelity(int trials) {
+  const auto sets = LearnedSets();
+  REQUIRE(!sets.empty());
+  for (const auto& learned : sets) {
+    for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
+      const auto fast =
+          MeanSpeed(referee::PhysicsProfileKind::kFast, learned.set.walk, direction, trials);
+      const auto faithful =
+          MeanSpeed(referee::PhysicsProfileKind::kFaithful, learned.set.walk, direction, trials);
+      CAPTURE(learned.set.meta.name, direction, fast.speed_m_s, faithful.speed_m_s, fast.falls,
+              faithful.falls);
+      WARN(learned.set.meta.name << " " << direction << " deg: fast " << fast.speed_m_s
+                                 << " m/s (falls " << fast.falls << "), faithful "
+                                 << faithful.speed_m_s << " m/s (falls " << faithful.falls << ")");
+      if (fast.falls > 0 || faithful.falls > 0) continue;  // a fall ends a trial early
+      // Within 15% or 0.02 m/s, whichever is larger (slow sideways walks).
+      CHECK(std::abs(fast.speed_m_s - faithful.speed_m_s) <=
+            std::max(0.15 * std::abs(faithful.speed_m_s), 0.02));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fidelity: every learned set walks as fast in both profiles (CI: 2 x 10 s)",
+          "[params][learned][fidelity]") {
+  CheckLearnedSpeedFidelity(2);
+}
+
+TEST_CASE("fidelity: every learned set walks as fast in both profiles (10 x 10 s)",
+          "[params][learned][fidelity][.slow]") {
+  CheckLearnedSpeedFidelity(10);
+}
