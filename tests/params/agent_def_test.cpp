@@ -98,6 +98,16 @@ TEST_CASE("shipped agents: Initial and Fast load, learned-set agents name the mi
     CHECK(message.find(file) != std::string::npos);
     CHECK(message.find(agent) != std::string::npos);
   }
+  // Once every learned set is shipped, the missing-set error is checked on an agent whose set
+  // is not learned: it names the agent and the file it looked for, never substituting a set.
+  TempDir dir;
+  std::string text = kSingle;
+  text.replace(text.find("\"initial\""), 9, "\"notLearnedYet\"");
+  const auto path = dir.Write("agents/mine.toml", text);
+  const std::string message = ErrorOf([&] { params::LoadAgentDefinition(path.string()); });
+  CAPTURE(message);
+  CHECK(message.find("notLearnedYet") != std::string::npos);
+  CHECK(message.find("Mine") != std::string::npos);
 }
 
 TEST_CASE("agent files: unknown keys, bad values and missing roles are usage errors",
