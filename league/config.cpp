@@ -80,8 +80,9 @@ std::vector<std::string> CheckLeagueConfig(const LeagueConfig& c) {
   std::vector<std::string> problems;
   if (c.name.empty()) problems.push_back("`name` is empty; give the league a name");
   if (c.agents.size() < 2 && !(c.self_play && c.agents.size() == 1)) {
-    problems.push_back(fmt::format("`agents` lists {} agent(s); a league needs at least 2",
-                                   c.agents.size()));
+    problems.push_back(fmt::format(
+        "`agents` lists {} agent(s); a league needs at least 2 (or 1 with self_play = true)",
+        c.agents.size()));
   }
   std::set<std::string> seen;
   for (const auto& agent : c.agents) {
