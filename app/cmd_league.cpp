@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/fields.h"
 #include "league/config.h"
@@ -32,28 +33,6 @@ std::atomic<bool> g_stop{false};
 extern "C" void OnStopSignal(int) { g_stop.store(true); }
 
 // SIGINT/SIGTERM set the stop flag while a league runs; a second one ends the process at once.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop.store(false);
-    struct sigaction action {};
-    action.sa_handler = OnStopSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 struct LeagueOptions {
   std::string config;
@@ -130,7 +109,7 @@ void Play(league::LeagueStore& store, const LeagueOptions& o) {
   }
   league::RunSummary summary;
   {
-    StopSignals signals;
+    ScopedStopSignals signals(g_stop, OnStopSignal);
     summary = league::RunLeague(store, run, std::cerr);
   }
   if (summary.interrupted) {

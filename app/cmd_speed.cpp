@@ -20,6 +20,7 @@
 
 #include "agent/behavior/set_switching.h"
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/random.h"
@@ -182,28 +183,6 @@ extern "C" void OnSpeedStopSignal(int) {
 
 // While a stored campaign plays, SIGINT/SIGTERM ask it to stop after the trial in flight; the
 // second one ends the process at once (every finished trial is already committed).
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop.store(false);
-    struct sigaction action {};
-    action.sa_handler = OnSpeedStopSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 // `--db`: the campaign of this walk and profile in the store; its trial list is stored before
 // play, only the trials without a result are played, and the summaries are read back from the
@@ -250,7 +229,7 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
   play.progress_interval_s = 5.0;
   league::SpeedPlaySummary summary;
   {
-    StopSignals signals;
+    ScopedStopSignals signals(g_stop, OnSpeedStopSignal);
     size_t stored = 0;
     for (const auto& t : trials) stored += store.Result(t.id) ? 1 : 0;
     fmt::print(
