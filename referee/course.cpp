@@ -30,7 +30,7 @@ double WrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 const std::vector<std::string>& SegmentKeys() {
   static const std::vector<std::string> keys = {"name", "trajectory", "type",     "x_m",
-                                                "y_m",  "duration_s", "direction"};
+                                                "y_m",  "duration_s", "direction", "relative"};
   return keys;
 }
 
@@ -163,6 +163,15 @@ Course ParseCourse(std::string_view text, const std::string& source) {
       } else if (x || y) {
         problems.push_back(
             fmt::format("{}: a stop target has no position (remove x_m, y_m)", where));
+      }
+      if (const auto* relative = table->get("relative")) {
+        if (!relative->is_boolean()) {
+          problems.push_back(fmt::format("{}: `relative` must be true or false", where));
+        } else {
+          segment.relative = relative->as_boolean()->get();
+          if (segment.relative && segment.stop)
+            problems.push_back(fmt::format("{}: a stop target cannot be relative (it has no position)", where));
+        }
       }
       const std::string direction = (*table)["direction"].value_or(std::string());
       if (direction == "forward") {
@@ -392,12 +401,14 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
       m.duration_s = segment.duration_s;
       m.t_taken_s = segment.duration_s;
       const auto cycles = static_cast<int64_t>(std::llround(segment.duration_s / World::kStepS));
-      const double d0 = segment.stop ? 0.0 : (segment.target_m - torso_xy()).norm();
+      const Eigen::Vector2d target =
+          segment.relative ? (torso_xy() + segment.target_m).eval() : segment.target_m;
+      const double d0 = segment.stop ? 0.0 : (target - torso_xy()).norm();
       double d_at_reach = 0.0;
       TaskGoal goal;
       if (!segment.stop) {
         goal.kind = TaskGoal::Kind::kGoTo;
-        goal.target_m = segment.target_m;
+        goal.target_m = target;
       }
       mover->SetGoal(goal);
       for (int64_t i = 0; i < cycles; ++i) {
@@ -405,7 +416,7 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
         m.fell = m.fell || began;
         m.d_moved_m += moved;
         if (!segment.stop && !m.reached) {
-          const double d = (segment.target_m - torso_xy()).norm();
+          const double d = (target - torso_xy()).norm();
           if (d <= config.reach_radius_m) {
             m.reached = true;
             m.t_taken_s = static_cast<double>(i + 1) * World::kStepS;
@@ -415,7 +426,7 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
         }
       }
       if (!segment.stop) {
-        const double d_end = m.reached ? d_at_reach : (segment.target_m - torso_xy()).norm();
+        const double d_end = m.reached ? d_at_reach : (target - torso_xy()).norm();
         m.d_target_m = d0 - d_end;
       }
       result.segments[current] = m;

@@ -20,6 +20,10 @@
 //   duration_s = 7.0
 //   direction = "forward"          # optional: forward | backward | sideways, the modified
 //                                  # goToTarget task's three weighted walks (paper Section 6)
+//   relative = true                # optional (default false): x_m, y_m are an offset from the
+//                                  # torso's position when the segment starts (start-frame
+//                                  # axes), so the walk is a pure direction however the
+//                                  # previous segment ended
 //
 // The start frame is the nominal start pose (field centre, facing +x); the start-pose jitter
 // (DESIGN 6.1) moves the robot, not the targets.
@@ -58,6 +62,8 @@ struct CourseSegment {
   std::string trajectory;  ///< Figure 2's trajectory kind
   bool stop = false;       ///< a stop target (Equation 2) rather than an active one (Equation 1)
   Eigen::Vector2d target_m = Eigen::Vector2d::Zero();  ///< start frame; active targets only
+  /// target_m is an offset from the torso's position at the segment's start (start-frame axes).
+  bool relative = false;
   double duration_s = 0;
   WalkDirection direction = WalkDirection::kNone;
 };

@@ -34,10 +34,18 @@ struct LearnedSet {
   fs::path store;
 };
 
-// Every shipped set written by `holowalk learn`, with the store its [meta] source names.
-std::vector<LearnedSet> LearnedSets() {
+// Every shipped set written by `holowalk learn`, with the store its [meta] source names; also the
+// superseded course v1 sets kept with their stores in runs/learn/course-v1 (their provenance must
+// still hold; the fidelity checks take the shipped sets only).
+std::vector<LearnedSet> LearnedSets(bool with_superseded = true) {
   std::vector<LearnedSet> out;
-  for (const auto& entry : fs::directory_iterator(kRepo / "params" / "sets")) {
+  std::vector<fs::directory_entry> entries;
+  std::vector<fs::path> dirs = {kRepo / "params" / "sets"};
+  if (with_superseded) dirs.push_back(kRepo / "runs" / "learn" / "course-v1");
+  for (const auto& dir : dirs)
+    if (fs::is_directory(dir))
+      for (const auto& entry : fs::directory_iterator(dir)) entries.push_back(entry);
+  for (const auto& entry : entries) {
     if (entry.path().extension() != ".toml") continue;
     auto set = params::LoadParameterSetFile(entry.path());
     if (set.meta.source.rfind(kLearnSource, 0) != 0) continue;
@@ -138,7 +146,7 @@ DirectionSpeeds MeanSpeed(referee::PhysicsProfileKind profile, const agent::walk
 }
 
 void CheckLearnedSpeedFidelity(int trials) {
-  const auto sets = LearnedSets();
+  const auto sets = LearnedSets(/*with_superseded=*/false);
   REQUIRE(!sets.empty());
   for (const auto& learned : sets) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {

@@ -3,6 +3,7 @@
 #include "referee/course.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -60,7 +61,82 @@ TEST_CASE("course files are checked strictly") {
                                                 "type = \"stop\"\nx_m = 1.0\nduration_s = 1.0\n",
                                          "bad"),
                     Catch::Contains("stop target"));
-  CHECK_THROWS_AS(referee::LoadCourse("course-v2"), core::Error);
+  CHECK_THROWS_AS(referee::LoadCourse("course-v9"), core::Error);
+  // `relative` is a boolean, and only for active targets.
+  const std::string active = head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                                    "x_m = 0.0\ny_m = 2.0\nduration_s = 1.0\n";
+  CHECK(referee::ParseCourse(active + "relative = true\n", "ok").segments[0].relative);
+  CHECK_FALSE(referee::ParseCourse(active, "ok").segments[0].relative);
+  CHECK_THROWS_WITH(referee::ParseCourse(active + "relative = \"yes\"\n", "bad.toml"),
+                    Catch::Contains("bad.toml") && Catch::Contains("`relative` must be true or false"));
+  CHECK_THROWS_WITH(referee::ParseCourse(head + "[[segment]]\nname = \"a\"\ntrajectory = \"t\"\n"
+                                                "type = \"stop\"\nrelative = true\nduration_s = 1.0\n",
+                                         "bad"),
+                    Catch::Contains("cannot be relative"));
+}
+
+TEST_CASE("course v2 is course v1 with its three weighted walks made pure directions") {
+  const auto v1 = referee::LoadCourse("course-v1");
+  const auto v2 = referee::LoadCourse("course-v2");
+  CHECK(v2.label == "course v2");
+  REQUIRE(v2.segments.size() == v1.segments.size());
+  CHECK(std::abs(v2.ActiveSeconds() - 124.1) < 1e-9);
+  CHECK(v2.StopSeconds() == v1.StopSeconds());
+  for (size_t i = 0; i < v1.segments.size(); ++i) {
+    const auto& a = v1.segments[i];
+    const auto& b = v2.segments[i];
+    CHECK(a.name == b.name);
+    CHECK(a.duration_s == b.duration_s);
+    CHECK(a.direction == b.direction);
+    CHECK_FALSE(a.relative);
+    if (b.direction == referee::WalkDirection::kNone) {
+      CHECK_FALSE(b.relative);
+      CHECK(a.target_m == b.target_m);
+      continue;
+    }
+    // 3 m along the walk's direction from wherever the robot is: further than 7 s of walking.
+    CHECK(b.relative);
+    const Eigen::Vector2d along = b.direction == referee::WalkDirection::kForward    ? Eigen::Vector2d(3, 0)
+                                  : b.direction == referee::WalkDirection::kBackward ? Eigen::Vector2d(-3, 0)
+                                                                                    : Eigen::Vector2d(0, 3);
+    CHECK(b.target_m == along);
+  }
+}
+
+TEST_CASE("a relative walk is measured from where its segment starts") {
+  // A first walk of 1.5 s toward a point 1 m ahead or 1 m ahead and 1 m to the right, then a
+  // target 0.1 m to the left: relative, it is within the 0.2 m reach radius the moment its
+  // segment starts, wherever the first walk ended; as an absolute point of the start frame it is
+  // not (the robot has walked away from it).
+  const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
+  auto course = [&](double first_y_m, bool relative) {
+    return referee::ParseCourse(
+        head +
+            fmt::format("[[segment]]\nname = \"first\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                        "x_m = 1.0\ny_m = {}\nduration_s = 1.5\n"
+                        "[[segment]]\nname = \"left\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                        "x_m = 0.0\ny_m = 0.1\nrelative = {}\nduration_s = 0.5\n",
+                        first_y_m, relative),
+        "relative-test");
+  };
+  referee::TaskWalkSets sets;
+  sets.go_to_target = walk_test::PosT0();
+  referee::CourseRunConfig config;
+  config.seed = 5;
+  config.policy = referee::TaskPolicy::kHolonomic;
+  for (const double first_y_m : {0.0, -1.0}) {
+    const auto relative = referee::RunCourse(course(first_y_m, true), config, sets);
+    const auto absolute = referee::RunCourse(course(first_y_m, false), config, sets);
+    REQUIRE_FALSE(relative.physics_failure);
+    REQUIRE_FALSE(absolute.physics_failure);
+    // The first walks are the same run (same seed, same segment) and went somewhere.
+    CHECK(relative.segments[0].d_target_m == absolute.segments[0].d_target_m);
+    CHECK(relative.segments[0].d_moved_m > 0.25);
+    CHECK(relative.segments[1].reached);
+    CHECK(relative.segments[1].t_taken_s == Approx(0.02));
+    CHECK(std::abs(relative.segments[1].d_target_m) < 0.02);  // reached before it moved
+    CHECK(absolute.segments[1].t_taken_s > 0.1);
+  }
 }
 
 TEST_CASE("final's switching rule has hysteresis") {
