@@ -22,13 +22,9 @@ find_package(nlohmann_json REQUIRED)
 
 include(cmake/holowalk.cmake)
 
-# Version and git revision, baked into the executable (holowalk --version).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE HOLOWALK_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT HOLOWALK_GIT_REVISION)
-  set(HOLOWALK_GIT_REVISION "unknown")
-endif()
+# The git revision baked into the executable (holowalk --version) is read at build time, not
+# here: see the holowalk_version target in app/CMakeLists.txt and cmake/version.cmake.
+find_package(Git QUIET)
 
 # Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app.
 add_subdirectory(core)

@@ -57,13 +57,6 @@ struct LeagueOptions {
   double slurm_status_interval_s = 10.0;
 };
 
-std::string SelfExecutable() {
-  std::error_code ec;
-  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw core::RuntimeError("cannot find this executable through /proc/self/exe: {}", ec.message());
-  return path.string();
-}
-
 void PrintTables(league::LeagueStore& store) {
   const league::LeagueInfo info = store.Info();
   const auto games = store.Games();

@@ -4,15 +4,14 @@
 #include <fmt/format.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
+#include "app/stop_signals.h"
 #include "core/error.h"
 #include "params/learn.h"
 #include "referee/physics_profile.h"
@@ -22,7 +21,7 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-void OnSignal(int) { g_stop.store(true); }
+extern "C" void OnLearnStopSignal(int) { g_stop.store(true); }
 
 struct LearnOptions {
   std::string task;
@@ -70,7 +69,7 @@ void RunLearnCommand(const LearnOptions& o) {
   config.max_attempts = o.attempts;
   // The worker is this very executable (resolved now, so a rebuilt binary mid-run is noticed
   // by the task hash checks rather than silently mixed).
-  config.worker_argv = {std::filesystem::read_symlink("/proc/self/exe").string(), "evaluate"};
+  config.worker_argv = {SelfExecutable(), "evaluate"};
   config.build = VersionString();
   config.backend = o.backend;
   if (o.max_running < 0)
@@ -86,9 +85,14 @@ void RunLearnCommand(const LearnOptions& o) {
   config.stop = &g_stop;
   if (const char* kill = std::getenv("HOLOWALK_TEST_KILL_AFTER_GENERATIONS"))
     config.kill_after_generations = std::atoi(kill);
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-  const auto summary = params::RunLearn(config, std::cerr);
+  // The first SIGINT/SIGTERM stops the run: the evaluations in flight are cancelled, the partial
+  // generation is dropped and the same command resumes from the last committed one. A second
+  // signal ends the process at once (ScopedStopSignals); committed generations stay either way.
+  params::LearnSummary summary;
+  {
+    ScopedStopSignals signals(g_stop, OnLearnStopSignal);
+    summary = params::RunLearn(config, std::cerr);
+  }
   if (summary.interrupted)
     throw core::RuntimeError("learn interrupted; run the same command to resume");
   fmt::print(

@@ -1,8 +1,12 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 #include <vector>
+
+#include "core/error.h"
 
 namespace app {
 
@@ -20,6 +24,14 @@ void RegisterCommands(CLI::App& root) {
   std::stable_sort(commands.begin(), commands.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, add] : commands) add(root);
+}
+
+std::string SelfExecutable() {
+  std::error_code ec;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec)
+    throw core::RuntimeError("cannot find this executable through /proc/self/exe: {}", ec.message());
+  return path.string();
 }
 
 }  // namespace app

@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace app {
 
 using AddCommand = void (*)(CLI::App& root);
@@ -24,5 +26,11 @@ void RegisterCommands(CLI::App& root);
 
 /// Version string: "holowalk 0.1.0 (git abc123)".
 const char* VersionString();
+
+/// The absolute path of the running holowalk executable (through /proc/self/exe), for commands
+/// that start copies of it as worker processes. Resolve it once, when the job starts, so a binary
+/// rebuilt mid-run is noticed by the task hash checks rather than silently mixed in. Throws
+/// core::RuntimeError where /proc/self/exe cannot be read.
+std::string SelfExecutable();
 
 }  // namespace app

@@ -194,6 +194,8 @@ uint64_t CandidateSeed(uint64_t run_seed, int generation, int index) {
                           static_cast<uint64_t>(index));
 }
 
+void CreateLearnSchema(core::Database& db) { core::Migrate(db, kMigrations); }
+
 LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   if (config.worker_argv.empty()) throw core::RuntimeError("learn: no worker command configured");
   const Task task = ResolveTask(config);
@@ -209,7 +211,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     task_ref = std::filesystem::absolute(task_ref).string();
 
   core::Database db(config.db_path);
-  core::Migrate(db, kMigrations);
+  CreateLearnSchema(db);
   LearnSummary summary;
   summary.generations_total = task.generations;
 

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "core/slurm.h"
+#include "core/sqlite.h"
 #include "params/cmaes.h"
 #include "params/reward_weights.h"
 #include "params/task.h"
@@ -94,6 +95,11 @@ CmaesConfig CmaesConfigFor(const Task& task, const agent::walk::WalkParams& star
 
 /// The seed of candidate `index` of generation `generation`.
 uint64_t CandidateSeed(uint64_t run_seed, int generation, int index);
+
+/// Creates the learning store's tables in `db`, or upgrades an older store to the newest schema
+/// (the one above); a store already at it is left alone. RunLearn calls it; tests call it to
+/// write small stores without running CMA-ES.
+void CreateLearnSchema(core::Database& db);
 
 /// Runs (or resumes, or reports as finished) a learning run; progress and summaries on `log`.
 LearnSummary RunLearn(const LearnConfig& config, std::ostream& log);

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "core/sqlite.h"
+#include "params/learn.h"
 #include "reports/learning_report.h"
 #include "tests/app/run_command.h"
 
@@ -23,37 +24,6 @@ namespace {
 
 using Catch::Detail::Approx;
 namespace pt = boost::property_tree;
-
-// The learning store's schema, copied from params/learn.cpp (kSchemaV1, user_version 1), so the
-// tests can write small stores without running CMA-ES.
-constexpr const char* kLearnSchema = R"sql(
-CREATE TABLE learn_run (
-  id INTEGER PRIMARY KEY CHECK (id = 1),
-  task TEXT NOT NULL, task_origin TEXT NOT NULL, task_hash TEXT NOT NULL, task_text TEXT NOT NULL,
-  course TEXT, course_hash TEXT, scenario TEXT NOT NULL, reward TEXT NOT NULL,
-  weighting TEXT NOT NULL, policy TEXT NOT NULL, role TEXT NOT NULL,
-  start_set TEXT NOT NULL, start_hash TEXT NOT NULL, keys TEXT NOT NULL,
-  population INTEGER NOT NULL, generations INTEGER NOT NULL, trials INTEGER NOT NULL,
-  seed INTEGER NOT NULL, profile TEXT NOT NULL, build TEXT NOT NULL,
-  ground_truth INTEGER NOT NULL, created_at TEXT NOT NULL);
-CREATE TABLE learn_generation (
-  generation INTEGER PRIMARY KEY, cmaes_state TEXT NOT NULL,
-  weights_fw REAL NOT NULL, weights_bw REAL NOT NULL, weights_sw REAL NOT NULL,
-  next_fw REAL NOT NULL, next_bw REAL NOT NULL, next_sw REAL NOT NULL,
-  recorded_fw REAL, recorded_bw REAL, recorded_sw REAL,
-  best_fitness REAL NOT NULL, mean_fitness REAL NOT NULL,
-  best_so_far_fitness REAL NOT NULL, best_so_far_generation INTEGER NOT NULL,
-  best_so_far_values TEXT NOT NULL, sigma REAL NOT NULL, evaluations INTEGER NOT NULL,
-  failed INTEGER NOT NULL, invalid INTEGER NOT NULL, physics INTEGER NOT NULL,
-  wall_s REAL NOT NULL, committed_at TEXT NOT NULL);
-CREATE TABLE learn_candidate (
-  generation INTEGER NOT NULL REFERENCES learn_generation(generation), idx INTEGER NOT NULL,
-  seed INTEGER NOT NULL, status TEXT NOT NULL, fitness REAL NOT NULL, record_fitness REAL NOT NULL,
-  forward_m REAL NOT NULL, backward_m REAL NOT NULL, sideways_m REAL NOT NULL,
-  negative REAL NOT NULL, falls INTEGER NOT NULL, physics_failures INTEGER NOT NULL,
-  attempts INTEGER NOT NULL, values_json TEXT NOT NULL, record TEXT NOT NULL,
-  PRIMARY KEY (generation, idx));
-)sql";
 
 std::filesystem::path TempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /
@@ -69,8 +39,7 @@ std::filesystem::path TempDir(const std::string& name) {
 std::string WriteStore(const std::filesystem::path& path, const std::string& task,
                        const std::string& weighting, int generations, bool weights) {
   core::Database db(path.string());
-  db.Execute(kLearnSchema);
-  db.SetUserVersion(1);
+  params::CreateLearnSchema(db);
   db.Run(
       "INSERT INTO learn_run VALUES (1, ?, 'tasks/x.toml', 'h', 'text', NULL, NULL, 'course', "
       "?, ?, 'turn-toward', 'walk', 'initial', 'h2', 'a,b', 40, 100, 1, 5, 'fast', "
