@@ -30,7 +30,8 @@ std::string SelfExecutable() {
   std::error_code ec;
   const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec)
-    throw core::RuntimeError("cannot find this executable through /proc/self/exe: {}", ec.message());
+    throw core::RuntimeError("cannot find this executable through /proc/self/exe: {}",
+                             ec.message());
   return path.string();
 }
 
