@@ -1,7 +1,8 @@
-// holowalk report cross|record|games|speeds|learning: tables and figures from stores
+// holowalk report cross|record|games|speeds|learning|fidelity: tables and figures from stores
 // (DESIGN 6.2, 6.5, 9): cross, record and games read a league store; speeds reads the speed
 // campaigns of `holowalk speed --db` (Table 2); learning reads one or more `holowalk learn`
-// stores (Figure 4, Figure 5 with --weights, as SVG drawn by gnuplot; or the numbers).
+// stores (Figure 4, Figure 5 with --weights, as SVG drawn by gnuplot; or the numbers);
+// fidelity compares two league stores of the same games, one fast and one faithful (issue 6).
 
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "core/text.h"
 #include "league/speed_store.h"
 #include "league/store.h"
+#include "reports/fidelity_report.h"
 #include "reports/league_report.h"
 #include "reports/learning_report.h"
 #include "reports/speed_report.h"
@@ -25,7 +27,7 @@
 namespace app {
 namespace {
 
-const std::vector<std::string> kKinds = {"cross", "record", "games", "speeds", "learning"};
+const std::vector<std::string> kKinds = {"cross", "record", "games", "speeds", "learning", "fidelity"};
 
 struct ReportOptions {
   std::string kind;
@@ -55,7 +57,7 @@ std::string OneStore(const ReportOptions& o, const char* default_db) {
   if (o.db.size() > 1) {
     throw core::UsageError(
         "--db was given {} times; `report {}` reads one store ({}); only "
-        "`report learning` takes several",
+        "`report learning` takes several (`report fidelity` exactly two)",
         o.db.size(), o.kind, core::Join(o.db, ", "));
   }
   return o.db.empty() ? default_db : o.db.front();
@@ -118,6 +120,12 @@ void RunReport(const ReportOptions& o) {
     return;
   }
   const reports::Format format = TableFormat(o.format);
+  if (o.kind == "fidelity") {
+    const auto stores = reports::LoadFidelityStores(o.db);
+    Emit(reports::RenderFidelityReport(format, reports::ComputeFidelity(stores[0], stores[1])),
+         o.out);
+    return;
+  }
   const std::string db = OneStore(o, "holowalk.db");
   if (o.kind == "speeds") {
     league::SpeedStore store = league::SpeedStore::OpenForReading(db);
@@ -135,15 +143,18 @@ void RunReport(const ReportOptions& o) {
 void AddReport(CLI::App& root) {
   auto options = std::make_shared<ReportOptions>();
   auto* cmd = root.add_subcommand(
-      "report", "Tables and figures from a store: cross, record, games, speeds, learning");
+      "report",
+      "Tables and figures from a store: cross, record, games, speeds, learning, fidelity");
   cmd->add_option("KIND", options->kind,
                   "cross (Table 3: mean goal difference, row minus column), record (wins, "
                   "losses, ties, goals, points), games (raw), speeds (Table 2, from `speed "
-                  "--db`), learning (Figures 4 and 5, from `learn --db`)")
+                  "--db`), learning (Figures 4 and 5, from `learn --db`), fidelity (fast against "
+                  "faithful: goals and falls per game of two league stores of the same games)")
       ->required();
   cmd->add_option("--db", options->db,
                   "Store to read (default holowalk.db; learning: holowalk-learn.db); learning "
-                  "takes several, one curve each");
+                  "takes several, one curve each; fidelity exactly two: --db FAST.db --db "
+                  "FAITHFUL.db");
   cmd->add_option("--format", options->format,
                   "text|markdown|csv|latex|html|json, or svg (learning; the default there when "
                   "--out is given) [default: text]");
