@@ -39,6 +39,7 @@ struct SpeedOptions {
   std::vector<std::string> directions;
   std::string direction_range;
   bool turn = false;
+  bool hold_heading = false;
   double seconds = 10.0;
   double stand_seconds = 1.0;
   int trials = 20;
@@ -297,11 +298,20 @@ void RunSpeed(const SpeedOptions& o) {
     config.seed = seed;
     config.direction_deg = direction_deg;
     config.turn = o.turn;
+    config.hold_heading = o.hold_heading;
     config.walk_s = o.seconds;
     config.stand_s = o.stand_seconds;
     return config;
   };
 
+  if (o.hold_heading && !o.db.empty())
+    throw core::UsageError(
+        "--hold-heading with --db `{}`: speed stores keep Table 2's protocol (one command, no turn; "
+        "DESIGN 6.2) and do not record the heading mode; run --hold-heading without --db",
+        o.db);
+  if (o.hold_heading && o.turn)
+    throw core::UsageError("--hold-heading with --turn: a turn-in-place trial has no heading to hold; "
+                           "give one of them");
   std::vector<DirectionSummary> summaries;
   if (o.db.empty()) {
     core::ProgressConfig progress_config;
@@ -440,6 +450,8 @@ void AddSpeed(CLI::App& root) {
   cmd->add_option("--directions", options->direction_range,
                   "A:B:STEP in degrees, for a polar view of holonomy");
   cmd->add_flag("--turn", options->turn, "Turn in place at full turn instead of walking");
+  cmd->add_flag("--hold-heading", options->hold_heading,
+                "Hold the starting heading (direction and heading corrected every cycle, as an agent's holonomic policy walks) instead of one fixed command with no turn");
   cmd->add_option("--seconds", options->seconds, "Walking time per trial [s]")->capture_default_str();
   cmd->add_option("--stand-seconds", options->stand_seconds, "Standing before the walk [s]")
       ->capture_default_str();

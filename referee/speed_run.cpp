@@ -70,7 +70,21 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
     walker->SetCommand(command);
 
     double previous_heading = start_heading;
+    // Holding the heading: a target 10 m away along d (start frame), re-expressed in the
+    // robot's frame every cycle, with the heading error as the wanted turn.
+    const double d_world = start_heading + config.direction_deg * kDegToRad;
+    auto steer = [&] {
+      const auto& r = sim.world().Readings(robot);
+      const double heading = Heading(r);
+      const double bearing = WrapPi(d_world - heading);
+      agent::TargetCommand target;
+      target.x_m = 10.0 * std::cos(bearing);
+      target.y_m = 10.0 * std::sin(bearing);
+      target.heading_deg = WrapPi(start_heading - heading) / kDegToRad;
+      walker->SetTarget(target);
+    };
     for (int64_t i = 0; i < walk_cycles; ++i) {
+      if (config.hold_heading && !config.turn) steer();
       sim.Cycle();
       track_falls();
       const double heading = Heading(sim.world().Readings(robot));

@@ -27,6 +27,10 @@ struct SpeedTrialConfig {
   uint64_t seed = 0;               ///< this trial's seed (jitter and every other stream)
   double direction_deg = 0.0;      ///< 0 forward, 90 left, 180 backward, -90 right
   bool turn = false;               ///< turn in place (counter-clockwise) instead of walking
+  /// Hold the starting heading: each cycle the walk is asked for direction d relative to the
+  /// starting heading and a turn correcting the heading error, as an agent's holonomic policy
+  /// walks (agent::Walker targets). Off: one fixed command with no turn (DESIGN 6.2).
+  bool hold_heading = false;
   double stand_s = 1.0;            ///< standing before the walk starts
   double walk_s = 10.0;            ///< measured walking time
   double jitter_position_m = 0.05; ///< uniform +-, each of x and y (DESIGN 6.1)

@@ -178,3 +178,25 @@ TEST_CASE("fidelity: every learned set walks as fast in both profiles (10 x 10 s
           "[params][learned][fidelity][.slow]") {
   CheckLearnedSpeedFidelity(10);
 }
+
+TEST_CASE("holding the heading keeps every learned set facing its start heading",
+          "[params][learned][speed]") {
+  // `holowalk speed --hold-heading`: the walk is steered every cycle (direction and heading),
+  // so the heading stays within a few degrees and the walk stays on its line, where one fixed
+  // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk, session 3).
+  for (const auto& learned : LearnedSets(/*with_superseded=*/false)) {
+    for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
+      referee::SpeedTrialConfig c;
+      c.seed = 77;
+      c.direction_deg = direction;
+      c.walk_s = 10.0;
+      c.hold_heading = true;
+      const auto held = referee::RunSpeedTrial(c, learned.set.walk);
+      CAPTURE(learned.set.meta.name, direction, held.turned_deg, held.drift_m, held.speed_m_s);
+      CHECK_FALSE(held.fell());
+      CHECK(std::abs(held.turned_deg) < 12.0);
+      CHECK(std::abs(held.drift_m) < 0.5);
+      CHECK(held.speed_m_s > 0.1);
+    }
+  }
+}
