@@ -405,10 +405,15 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
           segment.relative ? (torso_xy() + segment.target_m).eval() : segment.target_m;
       const double d0 = segment.stop ? 0.0 : (target - torso_xy()).norm();
       double d_at_reach = 0.0;
+      const double heading_at_start = Heading(sim.world().Readings(robot));
       TaskGoal goal;
       if (!segment.stop) {
         goal.kind = TaskGoal::Kind::kGoTo;
         goal.target_m = target;
+        // Holonomic: walk straight at the target with orientation unchanged (DESIGN 5), i.e.
+        // hold the heading the segment starts with; a free heading would let a walk that turns
+        // reach a sideways target partly walking forward.
+        if (config.policy == TaskPolicy::kHolonomic) goal.heading_rad = heading_at_start;
       }
       mover->SetGoal(goal);
       for (int64_t i = 0; i < cycles; ++i) {
@@ -425,6 +430,7 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
           }
         }
       }
+      m.heading_change_deg = WrapPi(Heading(sim.world().Readings(robot)) - heading_at_start) / kDegToRad;
       if (!segment.stop) {
         const double d_end = m.reached ? d_at_reach : (target - torso_xy()).norm();
         m.d_target_m = d0 - d_end;

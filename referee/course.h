@@ -180,6 +180,7 @@ struct SegmentMeasurement {
   bool reached = false;
   bool fell = false;     ///< the robot fell (world's test) during the segment
   double d_moved_m = 0;  ///< the torso's path length on the ground during the segment
+  double heading_change_deg = 0;  ///< torso heading at the segment's end minus at its start
   bool aborted = false;  ///< not run (or cut short) because of a physics failure
 };
 

@@ -73,4 +73,42 @@ inline agent::walk::WalkParams PosT0() {
   return p;
 }
 
+// DynamicRewards as learned on course v2 with a free heading (session 3, 50 generations;
+// params/sets/dynamicRewards.toml of commit c4c9a64): one fixed sideways command turns it by
+// about 40 degrees in 10 s, so it shows whether a policy holds the heading.
+inline agent::walk::WalkParams TurningDynamicRewards() {
+  agent::walk::WalkParams p = Initial();
+  p.max_step_x_mm = 140.77318726642406;
+  p.max_step_y_mm = 149.27753357326412;
+  p.max_step_turn_rad = 1.3316445210246304;
+  p.shift_y_mm = 4.880815931581238;
+  p.torso_height_mm = 194.76259505974576;
+  p.step_height_mm = 49.141892983050994;
+  p.fraction_on_ground = -0.247359834841534;
+  p.fraction_in_air = 1.494719669683068;
+  p.fraction_still = 0.005190042295731678;
+  p.fraction_moving = 0.9896199154085367;
+  p.phase_length_s = 0.1821625124067661;
+  p.step_change_x = 0.0884598565667813;
+  p.step_change_y = 0.0884598565667813;
+  p.step_change_turn = 0.0884598565667813;
+  p.com_error_normal_mm = 7.7734313699538555;
+  p.com_error_max_mm = 18.530078286603246;
+  p.x_offset_mm = 2.2045399180683996;
+  p.x_factor = 0.7130678594183735;
+  p.arm_gain_x_deg_per_mm = 0.0;
+  p.arm_gain_y_deg_per_mm = 0.0;
+  p.balance_hip_pitch = 0.0;
+  p.balance_knee_pitch = 0.0;
+  p.balance_hip_roll = 0.0;
+  p.balance_ankle_roll = 0.0;
+  p.toe_offset_rad = 0.0;
+  p.toe_amplitude_rad = 0.0;
+  p.toe_phase = 0.0;
+  p.ankle_offset_rad = 0.0;
+  p.ankle_amplitude_rad = 0.0;
+  p.ankle_phase = 0.0;
+  return p;
+}
+
 }  // namespace walk_test

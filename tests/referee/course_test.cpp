@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "referee/speed_run.h"
 #include "tests/agent/walk_test_params.h"
 
 namespace {
@@ -137,6 +138,39 @@ TEST_CASE("a relative walk is measured from where its segment starts") {
     CHECK(std::abs(relative.segments[1].d_target_m) < 0.02);  // reached before it moved
     CHECK(absolute.segments[1].t_taken_s > 0.1);
   }
+}
+
+TEST_CASE("the holonomic task agent holds its heading on a course segment") {
+  // DESIGN 5: holonomic = walk straight at the target with orientation unchanged. Walking 4 s
+  // toward points 3 m to the left and 3 m behind (course v2's sideways and backward walks), the
+  // heading stays where the segment started, and the walk makes progress toward the target.
+  const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
+  for (const auto& [x_m, y_m] : {std::pair{0.0, 3.0}, std::pair{-3.0, 0.0}}) {
+    const auto course = referee::ParseCourse(
+        head + fmt::format("[[segment]]\nname = \"walk\"\ntrajectory = \"t\"\ntype = \"active\"\n"
+                           "x_m = {}\ny_m = {}\nrelative = true\nduration_s = 4.0\n", x_m, y_m),
+        "holonomic-test");
+    referee::TaskWalkSets sets;
+    sets.go_to_target = walk_test::TurningDynamicRewards();
+    referee::CourseRunConfig config;
+    config.seed = 9;
+    config.policy = referee::TaskPolicy::kHolonomic;
+    const auto r = referee::RunCourse(course, config, sets);
+    REQUIRE_FALSE(r.physics_failure);
+    const auto& m = r.segments[0];
+    CAPTURE(x_m, y_m, m.heading_change_deg, m.d_target_m, m.d_moved_m);
+    CHECK_FALSE(m.fell);
+    CHECK(std::abs(m.heading_change_deg) < 8.0);
+    CHECK(m.d_target_m > 0.6);
+  }
+  // The same walk on one fixed sideways command (no heading held) turns far more.
+  referee::SpeedTrialConfig open_loop;
+  open_loop.seed = 9;
+  open_loop.direction_deg = 90.0;
+  open_loop.walk_s = 4.0;
+  const auto free = referee::RunSpeedTrial(open_loop, walk_test::TurningDynamicRewards());
+  CAPTURE(free.turned_deg);
+  CHECK(std::abs(free.turned_deg) > 10.0);
 }
 
 TEST_CASE("final's switching rule has hysteresis") {
