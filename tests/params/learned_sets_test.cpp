@@ -34,18 +34,12 @@ struct LearnedSet {
   fs::path store;
 };
 
-// Every shipped set written by `holowalk learn`, with the store its [meta] source names; also the
-// superseded course v1 sets kept with their stores in runs/learn/course-v1 (their provenance must
-// still hold; the fidelity checks take the shipped sets only).
-std::vector<LearnedSet> LearnedSets(bool with_superseded = true) {
+// Every shipped set written by `holowalk learn`, with the store its [meta] source names. (The
+// superseded course v1 Section 6 sets in runs/learn/course-v1 re-evaluated bit for bit up to
+// commit c4c9a64; the holonomic heading hold of 4aa33f9 changes their evaluations.)
+std::vector<LearnedSet> LearnedSets() {
   std::vector<LearnedSet> out;
-  std::vector<fs::directory_entry> entries;
-  std::vector<fs::path> dirs = {kRepo / "params" / "sets"};
-  if (with_superseded) dirs.push_back(kRepo / "runs" / "learn" / "course-v1");
-  for (const auto& dir : dirs)
-    if (fs::is_directory(dir))
-      for (const auto& entry : fs::directory_iterator(dir)) entries.push_back(entry);
-  for (const auto& entry : entries) {
+  for (const auto& entry : fs::directory_iterator(kRepo / "params" / "sets")) {
     if (entry.path().extension() != ".toml") continue;
     auto set = params::LoadParameterSetFile(entry.path());
     if (set.meta.source.rfind(kLearnSource, 0) != 0) continue;
@@ -146,7 +140,7 @@ DirectionSpeeds MeanSpeed(referee::PhysicsProfileKind profile, const agent::walk
 }
 
 void CheckLearnedSpeedFidelity(int trials) {
-  const auto sets = LearnedSets(/*with_superseded=*/false);
+  const auto sets = LearnedSets();
   REQUIRE(!sets.empty());
   for (const auto& learned : sets) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
@@ -184,7 +178,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
   // `holowalk speed --hold-heading`: the walk is steered every cycle (direction and heading),
   // so the heading stays within a few degrees and the walk stays on its line, where one fixed
   // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk, session 3).
-  for (const auto& learned : LearnedSets(/*with_superseded=*/false)) {
+  for (const auto& learned : LearnedSets()) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
       referee::SpeedTrialConfig c;
       c.seed = 77;
