@@ -46,6 +46,15 @@ TEST_CASE("a bad flag value is a usage error naming the flag and what is accepte
     CHECK_THAT(r.err, Catch::Contains("--direction `sideways`") &&
                           Catch::Contains("forward, backward, left, right"));
   }
+  SECTION("--hold-heading where it has no meaning") {
+    const auto with_db = RunHolowalk("speed --walk initial --trials 1 --hold-heading --db /nonexistent-dir/x.db");
+    CHECK(with_db.status == 2);
+    CHECK_THAT(with_db.err, Catch::Contains("--hold-heading with --db `/nonexistent-dir/x.db`") &&
+                                Catch::Contains("without --db"));
+    const auto with_turn = RunHolowalk("speed --walk initial --trials 1 --hold-heading --turn");
+    CHECK(with_turn.status == 2);
+    CHECK_THAT(with_turn.err, Catch::Contains("--hold-heading with --turn"));
+  }
   SECTION("an unknown physics profile") {
     const auto r = RunHolowalk("speed --walk initial --profile quick");
     CHECK(r.status == 2);
