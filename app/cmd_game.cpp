@@ -62,6 +62,8 @@ Json TelemetryJson(const referee::GameResult& r) {
   return Json{
       {"game_time_s", r.game_time_s},
       {"falls", {{"left", L.falls}, {"right", R.falls}}},
+      {"falls_near_robot", {{"left", L.falls_near_robot}, {"right", R.falls_near_robot}}},
+      {"falls_near_ball", {{"left", L.falls_near_ball}, {"right", R.falls_near_ball}}},
       {"time_fallen_s", {{"left", L.time_fallen_s}, {"right", R.time_fallen_s}}},
       {"possession_share",
        {{"left", possession > 0 ? L.possession_s / possession : 0.0},

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/error.h"
@@ -182,7 +183,17 @@ GameResult RunGame(const GameConfig& config, const TeamSetup& left, const TeamSe
         const RobotReadings& r = world.Readings(id);
         const bool now = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
         TeamTelemetry& team = t.teams[SideIndex(world.side(id))];
-        if (now && !fallen[static_cast<size_t>(i)]) ++team.falls;
+        if (now && !fallen[static_cast<size_t>(i)]) {
+          ++team.falls;
+          const Eigen::Vector2d at = r.torso_pose.translation().head<2>();
+          double nearest_m = std::numeric_limits<double>::infinity();
+          for (int j = 0; j < sim.num_robots(); ++j)
+            if (j != i)
+              nearest_m = std::min(
+                  nearest_m, (world.Readings(RobotId{j}).torso_pose.translation().head<2>() - at).norm());
+          if (nearest_m <= kFallContactRadiusM) ++team.falls_near_robot;
+          if ((world.Ball().position_m.head<2>() - at).norm() <= kFallBallRadiusM) ++team.falls_near_ball;
+        }
         if (now) team.time_fallen_s += World::kStepS;
         fallen[static_cast<size_t>(i)] = now;
       }

@@ -112,7 +112,15 @@ struct TeamTelemetry {
   int falls = 0;               ///< upright -> fallen transitions seen by the world (DESIGN 6.2)
   double time_fallen_s = 0.0;  ///< robot-seconds fallen
   double possession_s = 0.0;   ///< PlayOn time with this team the last to touch the ball
+  /// Falls that began with another robot's torso within kFallContactRadiusM (horizontal): most
+  /// likely a collision.
+  int falls_near_robot = 0;
+  /// Falls that began with the ball within kFallBallRadiusM of the torso (dribbling, kicking).
+  int falls_near_ball = 0;
 };
+
+inline constexpr double kFallContactRadiusM = 0.5;
+inline constexpr double kFallBallRadiusM = 0.5;
 
 struct GameTelemetry {
   std::array<TeamTelemetry, 2> teams{};  ///< left, right

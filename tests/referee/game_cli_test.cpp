@@ -39,7 +39,7 @@ TEST_CASE("holowalk game: the same seed gives the same record, the format the le
   CHECK(ja["profile"] == "fast");
   CHECK(ja["score"].contains("left"));
   CHECK(ja["simulated_s"].get<double>() > 4.0);
-  for (const char* key : {"falls", "time_fallen_s", "possession_share", "restarts", "goals",
+  for (const char* key : {"falls", "falls_near_robot", "falls_near_ball", "time_fallen_s", "possession_share", "restarts", "goals",
                           "referee_actions", "time_share"})
     CHECK(ja["telemetry"].contains(key));
   CHECK(WithoutWallTimes(ja) == WithoutWallTimes(jb));

@@ -163,6 +163,35 @@ TEST_CASE("game: the same seed plays the same game, another seed another one", "
   CHECK(a.telemetry.agents_s > 0);
 }
 
+TEST_CASE("game: falls are told apart by what was near them (a robot or the ball)", "[game]") {
+  // The left goalie (alone in its goal, far from the ball at the centre) is pushed over from
+  // behind 1 s into play; whatever else falls, that fall was near neither a robot nor the ball.
+  referee::GameConfig config;
+  config.seed = 4;
+  config.half_seconds = 3.0;
+  int cycles = 0;
+  config.observer = [&](const referee::Simulation& sim, const referee::RulesAdapter& rules) {
+    if (rules.state().play_mode != agent::PlayMode::kPlayOn) return;
+    ++cycles;
+    auto& world = const_cast<referee::Simulation&>(sim).mutable_world();  // the push is the test
+    const auto goalie = world.FindRobot(Side::kLeft, 1);
+    if (!goalie) return;
+    if (cycles == 50) world.SetExternalForce(*goalie, Eigen::Vector3d(120.0, 0.0, 0.0));
+    if (cycles == 60) world.SetExternalForce(*goalie, Eigen::Vector3d::Zero());
+  };
+  const auto r = referee::RunGame(config, Team("fast", walk_test::PosT0()), Team("initial", walk_test::Initial()));
+  REQUIRE_FALSE(r.aborted);
+  const auto& left = r.telemetry.teams[0];
+  CAPTURE(left.falls, left.falls_near_robot, left.falls_near_ball);
+  CHECK(left.falls >= 1);
+  CHECK(left.falls_near_robot <= left.falls - 1);
+  CHECK(left.falls_near_ball <= left.falls - 1);
+  for (const auto& team : r.telemetry.teams) {
+    CHECK(team.falls_near_robot >= 0);
+    CHECK(team.falls_near_ball >= 0);
+  }
+}
+
 TEST_CASE("game: a physics failure ends the game as aborted", "[game]") {
   referee::GameConfig config;
   config.half_seconds = 5.0;
