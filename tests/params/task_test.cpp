@@ -94,7 +94,11 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
     CHECK(task.parameters.size() == 14);
     for (size_t i = 0; i < task.parameters.size(); ++i)
       CHECK(task.parameters[i].key == agent::walk::kPaperOptimisedKeys[i]);
-    if (task.course) CHECK(task.course->label == "course v1");
+    // The holonomic Section 6 tasks learn on course v2 (pure-direction weighted walks), the
+    // others on course v1.
+    const bool holonomic_modified = task.reward == params::RewardRule::kModified &&
+                                    task.policy == referee::TaskPolicy::kHolonomic;
+    if (task.course) CHECK(task.course->label == (holonomic_modified ? "course v2" : "course v1"));
   }
   const auto go = params::LoadTask("goToTarget");  // case-insensitive name
   CHECK(go.reward == params::RewardRule::kCourse);
