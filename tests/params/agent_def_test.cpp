@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "params/agent_def.h"
+#include "tests/support/usage_error.h"
 
 namespace fs = std::filesystem;
 using agent::behavior::MovementPolicy;
@@ -19,16 +20,7 @@ using agent::behavior::SwitchingRule;
 
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    CHECK(e.kind() == core::ErrorKind::kUsage);
-    return e.what();
-  }
-  FAIL("no error");
-  return {};
-}
+std::string ErrorOf(const std::function<void()>& f) { return test_support::UsageErrorOf(f); }
 
 struct TempDir {
   fs::path path;

@@ -14,6 +14,7 @@
 #include "reports/fidelity_report.h"
 #include "reports/table.h"
 #include "tests/support/temp_dir.h"
+#include "tests/support/usage_error.h"
 
 namespace {
 
@@ -95,16 +96,7 @@ const reports::FidelityMetric& Metric(const reports::FidelityReport& r, const st
   return r.metrics.front();
 }
 
-std::string UsageMessage(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    CHECK(e.kind() == core::ErrorKind::kUsage);
-    return e.what();
-  }
-  FAIL("no error");
-  return {};
-}
+std::string UsageMessage(const std::function<void()>& f) { return test_support::UsageErrorOf(f); }
 
 // A plain game for the struct-level cases: A left, B right.
 reports::FidelityGame Plain(std::uint64_t seed, int left_goals, int falls_each) {
