@@ -17,6 +17,17 @@ namespace {
 const std::filesystem::path kTinyCourse =
     std::filesystem::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-course.toml";
 
+// The [course] table of a test course, and one active segment of it as TOML.
+const std::string kCourseHead = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
+
+std::string ActiveSegment(const std::string& name, double x_m, double y_m, double duration_s,
+                          bool relative) {
+  return fmt::format(
+      "[[segment]]\nname = \"{}\"\ntrajectory = \"t\"\ntype = \"active\"\nx_m = {}\ny_m = {}\n"
+      "relative = {}\nduration_s = {}\n",
+      name, x_m, y_m, relative, duration_s);
+}
+
 }  // namespace
 
 TEST_CASE("course v1: active targets sum to 124.1 s and cover Figure 2's eleven kinds") {
@@ -109,16 +120,10 @@ TEST_CASE("a relative walk is measured from where its segment starts") {
   // target 0.1 m to the left: relative, it is within the 0.2 m reach radius the moment its
   // segment starts, wherever the first walk ended; as an absolute point of the start frame it is
   // not (the robot has walked away from it).
-  const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
   auto course = [&](double first_y_m, bool relative) {
-    return referee::ParseCourse(
-        head +
-            fmt::format("[[segment]]\nname = \"first\"\ntrajectory = \"t\"\ntype = \"active\"\n"
-                        "x_m = 1.0\ny_m = {}\nduration_s = 1.5\n"
-                        "[[segment]]\nname = \"left\"\ntrajectory = \"t\"\ntype = \"active\"\n"
-                        "x_m = 0.0\ny_m = 0.1\nrelative = {}\nduration_s = 0.5\n",
-                        first_y_m, relative),
-        "relative-test");
+    return referee::ParseCourse(kCourseHead + ActiveSegment("first", 1.0, first_y_m, 1.5, false) +
+                                    ActiveSegment("left", 0.0, 0.1, 0.5, relative),
+                                "relative-test");
   };
   referee::TaskWalkSets sets;
   sets.go_to_target = walk_test::PosT0();
@@ -144,12 +149,9 @@ TEST_CASE("the holonomic task agent holds its heading on a course segment") {
   // DESIGN 5: holonomic = walk straight at the target with orientation unchanged. Walking 4 s
   // toward points 3 m to the left and 3 m behind (course v2's sideways and backward walks), the
   // heading stays where the segment started, and the walk makes progress toward the target.
-  const std::string head = "[course]\nname = \"c\"\nlabel = \"c\"\ndescription = \"\"\n";
   for (const auto& [x_m, y_m] : {std::pair{0.0, 3.0}, std::pair{-3.0, 0.0}}) {
     const auto course = referee::ParseCourse(
-        head + fmt::format("[[segment]]\nname = \"walk\"\ntrajectory = \"t\"\ntype = \"active\"\n"
-                           "x_m = {}\ny_m = {}\nrelative = true\nduration_s = 4.0\n", x_m, y_m),
-        "holonomic-test");
+        kCourseHead + ActiveSegment("walk", x_m, y_m, 4.0, true), "holonomic-test");
     referee::TaskWalkSets sets;
     sets.go_to_target = walk_test::TurningDynamicRewards();
     referee::CourseRunConfig config;
