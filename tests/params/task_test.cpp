@@ -94,11 +94,38 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
     CHECK(task.parameters.size() == 14);
     for (size_t i = 0; i < task.parameters.size(); ++i)
       CHECK(task.parameters[i].key == agent::walk::kPaperOptimisedKeys[i]);
-    // The holonomic Section 6 tasks learn on course v2 (pure-direction weighted walks), the
-    // others on course v1.
-    const bool holonomic_modified = task.reward == params::RewardRule::kModified &&
-                                    task.policy == referee::TaskPolicy::kHolonomic;
-    if (task.course) CHECK(task.course->label == (holonomic_modified ? "course v2" : "course v1"));
+    // The Section 6 tasks learn on course v2 (pure-direction weighted walks), the others on
+    // course v1.
+    const bool modified = task.reward == params::RewardRule::kModified;
+    if (task.course) CHECK(task.course->label == (modified ? "course v2" : "course v1"));
+  }
+  // The four Section 6 tasks differ only in their reward weighting and policy: the same
+  // parameters, bounds (v2) and initial step sizes, start set, course, trials and budget.
+  const auto dynamic = params::LoadTask("dynamicRewards");
+  for (const char* name : {"dynamicAvgRewards", "staticRewards", "faceForward"}) {
+    INFO(name);
+    const auto task = params::LoadTask(name);
+    CHECK(task.start_set == dynamic.start_set);
+    CHECK(task.trials == dynamic.trials);
+    CHECK(task.population == dynamic.population);
+    CHECK(task.generations == dynamic.generations);
+    REQUIRE(task.course);
+    CHECK(task.course->label == "course v2");
+    REQUIRE(task.parameters.size() == dynamic.parameters.size());
+    for (size_t i = 0; i < task.parameters.size(); ++i) {
+      INFO(task.parameters[i].key);
+      CHECK(task.parameters[i].lo == dynamic.parameters[i].lo);
+      CHECK(task.parameters[i].hi == dynamic.parameters[i].hi);
+      CHECK(task.parameters[i].step == dynamic.parameters[i].step);
+    }
+  }
+  // Bounds v2 reach where UT Austin Villa's released sets lie (negative shift_y, step heights
+  // above 60 mm, f_g below -0.3), which bounds v1 excluded.
+  for (const auto& parameter : dynamic.parameters) {
+    INFO(parameter.key);
+    if (parameter.key == "shift_y_mm") CHECK(parameter.lo <= -45.0);
+    if (parameter.key == "step_height_mm") CHECK(parameter.hi >= 100.0);
+    if (parameter.key == "fraction_on_ground") CHECK(parameter.lo <= -0.79);
   }
   const auto go = params::LoadTask("goToTarget");  // case-insensitive name
   CHECK(go.reward == params::RewardRule::kCourse);
