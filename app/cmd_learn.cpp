@@ -95,11 +95,22 @@ void RunLearnCommand(const LearnOptions& o) {
   }
   if (summary.interrupted)
     throw core::RuntimeError("learn interrupted; run the same command to resume");
+  // A best candidate on a bound suggests the optimum lies beyond it: say so (and which).
+  std::vector<params::BoundContact> at_bounds;
+  if (!summary.best_values.empty())
+    at_bounds = params::ParametersAtBounds(params::ResolveTask(config), summary.best_values);
+  if (!at_bounds.empty())
+    fmt::print(stderr,
+               "learn: the best candidate lies at a bound of its task: {}; the optimum may lie "
+               "beyond (widen the bounds in the task file to let CMA-ES look)\n",
+               params::DescribeBoundContacts(at_bounds));
+  std::string keys;
+  for (const auto& c : at_bounds) keys += fmt::format("{}\"{}\"", keys.empty() ? "" : ", ", c.key);
   fmt::print(
       "{{\"generations\": {}, \"evaluations\": {}, \"best_fitness\": {}, "
-      "\"best_generation\": {}, \"finished_before\": {}}}\n",
+      "\"best_generation\": {}, \"finished_before\": {}, \"at_bounds\": [{}]}}\n",
       summary.generations_done, summary.evaluations, summary.best_fitness,
-      summary.best_generation + 1, summary.already_finished ? "true" : "false");
+      summary.best_generation + 1, summary.already_finished ? "true" : "false", keys);
 }
 
 void AddLearn(CLI::App& root) {

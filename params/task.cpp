@@ -294,6 +294,31 @@ std::vector<double> CandidateVector(const Task& task, const agent::walk::WalkPar
   return core::ToVector(walk, agent::walk::WalkFields(), task.Keys());
 }
 
+std::vector<BoundContact> ParametersAtBounds(const Task& task, const std::vector<double>& values,
+                                             double margin) {
+  HOLOWALK_CHECK(values.size() == task.parameters.size(), "{} values for {} task parameters",
+                 values.size(), task.parameters.size());
+  std::vector<BoundContact> out;
+  for (size_t i = 0; i < values.size(); ++i) {
+    const auto& p = task.parameters[i];
+    const double band = margin * (p.hi - p.lo);
+    const bool at_lo = values[i] <= p.lo + band;
+    const bool at_hi = values[i] >= p.hi - band;
+    if (at_lo || at_hi) out.push_back({p.key, values[i], p.lo, p.hi, at_lo});
+  }
+  return out;
+}
+
+std::string DescribeBoundContacts(const std::vector<BoundContact>& contacts) {
+  std::string out;
+  for (const auto& c : contacts) {
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{} {:.4g} at its {} bound {:g} ({:g} .. {:g})", c.key, c.value,
+                       c.at_lo ? "lower" : "upper", c.at_lo ? c.lo : c.hi, c.lo, c.hi);
+  }
+  return out;
+}
+
 double TargetReward(double d_target_m, double t_total_s, double t_taken_s, bool fell) {
   HOLOWALK_CHECK(t_taken_s > 0 && t_total_s > 0, "t_taken {} t_total {}", t_taken_s, t_total_s);
   return d_target_m * t_total_s / t_taken_s - (fell ? kFallPenalty : 0.0);

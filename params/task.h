@@ -125,6 +125,22 @@ agent::walk::WalkParams ApplyCandidate(const Task& task, const agent::walk::Walk
 /// The task keys' values in a set (the CMA-ES starting mean).
 std::vector<double> CandidateVector(const Task& task, const agent::walk::WalkParams& walk);
 
+/// A parameter of a candidate that lies at (within `margin` of the range from) one of its
+/// task bounds: a sign that the optimum may lie beyond it (session 4 found every set learned
+/// within the first bounds on one).
+struct BoundContact {
+  std::string key;
+  double value = 0;
+  double lo = 0;
+  double hi = 0;
+  bool at_lo = false;  ///< else at hi
+};
+inline constexpr double kBoundContactMargin = 0.02;
+std::vector<BoundContact> ParametersAtBounds(const Task& task, const std::vector<double>& values,
+                                             double margin = kBoundContactMargin);
+/// "shift_y_mm 0.502 at its lower bound 0 (0 .. 60), ..."; empty for none.
+std::string DescribeBoundContacts(const std::vector<BoundContact>& contacts);
+
 // --- reward arithmetic ---------------------------------------------------------------------
 
 /// Equation 1: d_target * t_total / t_taken - F_fall (F_fall if the robot fell).

@@ -230,3 +230,29 @@ TEST_CASE("candidates that cannot be evaluated score as falling on every segment
   CHECK(invalid.fitness == params::AllFallenRecord(tiny, job, "failed", "").fitness);
   CHECK(invalid.fitness < 0);
 }
+
+TEST_CASE("a candidate on a bound of its task is reported with the bound") {
+  const auto task = params::ParseTask(
+      "[task]\nname = \"t\"\ndescription = \"\"\nscenario = \"sprint\"\nreward = \"distance\"\n"
+      "policy = \"holonomic\"\nrole = \"sprint\"\nstart = \"initial\"\ntrials = 1\n"
+      "population = 4\ngenerations = 1\nseed = 1\n[optimise]\n"
+      "keys = [\"max_step_x_mm\", \"shift_y_mm\", \"step_height_mm\"]\n"
+      "[optimise.max_step_x_mm]\nlo = 10.0\nhi = 200.0\nstep = 20.0\n"
+      "[optimise.shift_y_mm]\nlo = 0.0\nhi = 60.0\nstep = 8.0\n"
+      "[optimise.step_height_mm]\nlo = 5.0\nhi = 60.0\nstep = 8.0\n",
+      "bounds");
+  // 2% of each range: 3.8 mm, 1.2 mm, 1.1 mm.
+  CHECK(params::ParametersAtBounds(task, {100.0, 30.0, 30.0}).empty());
+  CHECK(params::ParametersAtBounds(task, {13.9, 1.3, 58.8}).empty());
+  const auto contacts = params::ParametersAtBounds(task, {100.0, 0.5, 59.0});
+  REQUIRE(contacts.size() == 2);
+  CHECK(contacts[0].key == "shift_y_mm");
+  CHECK(contacts[0].at_lo);
+  CHECK(contacts[1].key == "step_height_mm");
+  CHECK_FALSE(contacts[1].at_lo);
+  CHECK(params::DescribeBoundContacts(contacts) ==
+        "shift_y_mm 0.5 at its lower bound 0 (0 .. 60), step_height_mm 59 at its upper bound 60 "
+        "(5 .. 60)");
+  CHECK(params::ParametersAtBounds(task, {200.0, 30.0, 30.0}, 0.0).size() == 1);
+  CHECK_THROWS(params::ParametersAtBounds(task, {1.0}));
+}
