@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -56,7 +57,14 @@ CREATE TABLE learn_candidate (
   PRIMARY KEY (generation, idx));
 )sql";
 
-constexpr core::Migration kMigrations[] = {{1, kSchemaV1}};
+// Version 2: the sets a task keeps fixed (Final's other roles), by content hash, so that a run
+// cannot resume (or be re-evaluated) against a fixed set that changed under it.
+constexpr std::string_view kSchemaV2 = R"sql(
+CREATE TABLE learn_fixed_set (
+  role TEXT PRIMARY KEY, set_name TEXT NOT NULL, set_hash TEXT NOT NULL);
+)sql";
+
+constexpr core::Migration kMigrations[] = {{1, kSchemaV1}, {2, kSchemaV2}};
 
 std::string NowUtc() {
   const std::time_t t = std::time(nullptr);
@@ -214,6 +222,14 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   CreateLearnSchema(db);
   LearnSummary summary;
   summary.generations_total = task.generations;
+  std::map<std::string, std::pair<std::string, std::string>> fixed_now;  // role -> (name, hash)
+  for (const auto& [role, name] : task.fixed)
+    fixed_now[role] = {name, LoadParameterSet(name).content_hash};
+  auto record_fixed = [&] {
+    for (const auto& [role, set] : fixed_now)
+      db.Run("INSERT INTO learn_fixed_set (role, set_name, set_hash) VALUES (?, ?, ?)", role,
+             set.first, set.second);
+  };
 
   // New run, or resume a matching one.
   if (const auto run = ReadRun(db)) {
@@ -230,6 +246,31 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     check("population", run->population, task.population);
     check("trials", run->trials, task.trials);
     check("seed", run->seed, task.seed);
+    std::map<std::string, std::pair<std::string, std::string>> fixed_stored;
+    {
+      auto q = db.Prepare("SELECT role, set_name, set_hash FROM learn_fixed_set");
+      while (q.Step()) fixed_stored[q.ColumnText(0)] = {q.ColumnText(1), q.ColumnText(2)};
+    }
+    if (fixed_stored.empty() && !fixed_now.empty()) {
+      // A store from before version 2 recorded no fixed sets: record today's from here on.
+      std::vector<std::string> names;
+      for (const auto& [role, set] : fixed_now) names.push_back(role + " = " + set.first);
+      log << fmt::format(
+          "learn: {} started before holowalk recorded the fixed sets; recording today's ({})\n",
+          config.db_path, core::Join(names, ", "));
+      core::Transaction tx(db);
+      record_fixed();
+      tx.Commit();
+    } else {
+      for (const auto& [role, set] : fixed_now) {
+        const auto it = fixed_stored.find(role);
+        check(fmt::format("fixed {} set `{}` hash", role, set.first).c_str(),
+              it == fixed_stored.end() ? std::string("(none)") : it->second.second, set.second);
+      }
+      for (const auto& [role, set] : fixed_stored)
+        if (!fixed_now.contains(role))
+          check(fmt::format("fixed {} set", role).c_str(), set.first, std::string("(none)"));
+    }
     if (!differ.empty())
       throw core::UsageError(
           "{} holds a different learning run ({}); resume it with its own settings or use "
@@ -252,6 +293,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
         std::string(RoleName(task.role)), task.start_set, start.content_hash, keys_text,
         task.population, task.generations, task.trials, task.seed, profile_name, config.build,
         NowUtc());
+    record_fixed();
     tx.Commit();
   }
 

@@ -201,3 +201,54 @@ TEST_CASE("candidates whose workers fail score as falling on every segment") {
   CHECK(log.str().find("scored as falling on every segment") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a run records its fixed sets and refuses to resume when one changed") {
+  const auto dir = TempDir("fixed");
+  const fs::path data = fs::path(HOLOWALK_SOURCE_DIR) / "tests/params/data";
+  fs::copy_file(data / "tiny-course.toml", dir / "tiny-course.toml");
+  const fs::path sprint = dir / "fixed-sprint.toml";
+  fs::copy_file(fs::path(HOLOWALK_SOURCE_DIR) / "params/sets/initial.toml", sprint);
+  {
+    std::ifstream in(kTinyTask);
+    std::stringstream text;
+    text << in.rdbuf() << "\n[fixed]\nsprint = \"" << sprint.string() << "\"\n";
+    std::ofstream(dir / "task.toml") << text.str();
+  }
+  params::LearnConfig config;
+  config.task = (dir / "task.toml").string();
+  config.generations = 1;
+  config.db_path = (dir / "x.db").string();
+  config.worker_argv = {"/bin/false"};
+  config.max_attempts = 1;
+  config.jobs = 2;
+  std::ostringstream log;
+  params::RunLearn(config, log);
+  {
+    core::DatabaseOptions options;
+    options.read_only = true;
+    core::Database db(config.db_path, options);
+    auto q = db.Prepare("SELECT role, set_name, length(set_hash) FROM learn_fixed_set");
+    REQUIRE(q.Step());
+    CHECK(q.ColumnText(0) == "sprint");
+    CHECK(q.ColumnText(1) == sprint.string());
+    CHECK(q.ColumnInt64(2) > 0);
+    CHECK_FALSE(q.Step());
+  }
+  // The same set again resumes; a changed one is refused and nothing is written.
+  config.generations = 2;
+  CHECK_NOTHROW(params::RunLearn(config, log));
+  {
+    std::ifstream in(sprint);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string changed = text.str();
+    const auto at = changed.find("max_step_x_mm = 50");
+    REQUIRE(at != std::string::npos);
+    changed.replace(at, 18, "max_step_x_mm = 51");
+    std::ofstream(sprint) << changed;
+  }
+  config.generations = 3;
+  CHECK_THROWS_WITH(params::RunLearn(config, log), Catch::Contains("fixed sprint set"));
+  CHECK(Read(config.db_path).states.size() == 2);
+  fs::remove_all(dir);
+}

@@ -71,10 +71,26 @@ TEST_CASE("every learned set is its store's best candidate and re-evaluates to i
     core::DatabaseOptions options;
     options.read_only = true;
     core::Database db(learned.store.string(), options);
-    auto run = db.Prepare("SELECT task_text, task_origin, start_set FROM learn_run WHERE id = 1");
+    auto run = db.Prepare(
+        "SELECT task_text, task_origin, start_set, start_hash FROM learn_run WHERE id = 1");
     REQUIRE(run.Step());
     const params::Task task = params::ParseTask(run.ColumnText(0), run.ColumnText(1));
     const std::string start_set = run.ColumnText(2);
+    // The sets the run started from and kept fixed are still the shipped ones (a changed one,
+    // e.g. sprint relearned under positioning, means the dependent set must be relearned).
+    INFO("start set " << start_set << " changed since the run: relearn this set");
+    CHECK(params::LoadParameterSet(start_set).content_hash == run.ColumnText(3));
+    auto has_fixed = db.Prepare(
+        "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'learn_fixed_set'");
+    REQUIRE(has_fixed.Step());
+    if (has_fixed.ColumnInt64(0) > 0) {
+      auto fixed = db.Prepare("SELECT role, set_name, set_hash FROM learn_fixed_set");
+      while (fixed.Step()) {
+        INFO("fixed " << fixed.ColumnText(0) << " set " << fixed.ColumnText(1)
+                      << " changed since the run: relearn this set");
+        CHECK(params::LoadParameterSet(fixed.ColumnText(1)).content_hash == fixed.ColumnText(2));
+      }
+    }
     auto last = db.Prepare(
         "SELECT best_so_far_generation, best_so_far_fitness, best_so_far_values FROM "
         "learn_generation ORDER BY generation DESC LIMIT 1");
