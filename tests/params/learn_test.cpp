@@ -85,6 +85,19 @@ std::string WalkSection(const fs::path& path) {
   return at == std::string::npos ? std::string() : text.substr(at);
 }
 
+// One generation of `task` into `db` with workers that always fail (every candidate scores as
+// falling), for the tests of what a store accepts.
+params::LearnConfig FailingWorkersConfig(const std::string& task, const fs::path& db) {
+  params::LearnConfig config;
+  config.task = task;
+  config.generations = 1;
+  config.db_path = db.string();
+  config.worker_argv = {"/bin/false"};
+  config.max_attempts = 1;
+  config.jobs = 2;
+  return config;
+}
+
 }  // namespace
 
 TEST_CASE("an interrupted learn resumes and ends exactly as an uninterrupted one") {
@@ -156,13 +169,7 @@ TEST_CASE("an interrupted learn resumes and ends exactly as an uninterrupted one
 
 TEST_CASE("a store of another run is refused") {
   const auto dir = TempDir("mismatch");
-  params::LearnConfig config;
-  config.task = kTinyTask;
-  config.generations = 1;
-  config.db_path = (dir / "x.db").string();
-  config.worker_argv = {"/bin/false"};
-  config.max_attempts = 1;
-  config.jobs = 2;
+  params::LearnConfig config = FailingWorkersConfig(kTinyTask, dir / "x.db");
   std::ostringstream log;
   params::RunLearn(config, log);
   config.seed = 99;
@@ -214,13 +221,7 @@ TEST_CASE("a run records its fixed sets and refuses to resume when one changed")
     text << in.rdbuf() << "\n[fixed]\nsprint = \"" << sprint.string() << "\"\n";
     std::ofstream(dir / "task.toml") << text.str();
   }
-  params::LearnConfig config;
-  config.task = (dir / "task.toml").string();
-  config.generations = 1;
-  config.db_path = (dir / "x.db").string();
-  config.worker_argv = {"/bin/false"};
-  config.max_attempts = 1;
-  config.jobs = 2;
+  params::LearnConfig config = FailingWorkersConfig((dir / "task.toml").string(), dir / "x.db");
   std::ostringstream log;
   params::RunLearn(config, log);
   {
