@@ -13,4 +13,4 @@ for sx in [None, 110, 83]:
         out=subprocess.run(['nice','build/app/holowalk','evaluate'],input=json.dumps(job),capture_output=True,text=True)
         r=json.loads(out.stdout); fits.append(r['fitness']); d.append(r['directional'])
     m=lambda k: statistics.mean(x[k] for x in d)
-    print(f"max_step_x {sx or 'as learned (136.1)'}: fitness {statistics.mean(fits):.3f} (se {statistics.stdev(fits)/12**.5:.3f}); 7 s walks fwd {m('forward_m'):.3f} bwd {m('backward_m'):.3f} side {m('sideways_m'):.3f} m", flush=True)
+    print(f"max_step_x {sx or 'as learned (130.8)'}: fitness {statistics.mean(fits):.3f} (se {statistics.stdev(fits)/12**.5:.3f}); 7 s walks fwd {m('forward_m'):.3f} bwd {m('backward_m'):.3f} side {m('sideways_m'):.3f} m", flush=True)
