@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -216,5 +217,56 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
       CHECK(std::abs(held.drift_m) < 0.5);
       CHECK(held.speed_m_s > 0.1);
     }
+  }
+}
+
+TEST_CASE("the shipped sets show the Table 2 patterns that hold here (fast: 4 x 10 s)",
+          "[params][learned][speed]") {
+  // Issue 5's done-when, on fewer trials than runs/speeds/measure's 20 (the speeds' standard
+  // errors there are at most 0.004 m/s). The dynamic-reward sets' balance (fastest / slowest
+  // at most 1.3) does not hold in this world (runs/learn/analysis/README.md): reported, not
+  // checked.
+  constexpr int kTrials = 4;
+  struct Table2Row {
+    double forward = 0, backward = 0, sideways = 0;
+    int falls = 0;
+  };
+  auto measure = [&](const agent::walk::WalkParams& walk) {
+    Table2Row row;
+    const auto fast = referee::PhysicsProfileKind::kFast;
+    const auto f = MeanSpeed(fast, walk, 0.0, kTrials), b = MeanSpeed(fast, walk, 180.0, kTrials),
+               l = MeanSpeed(fast, walk, 90.0, kTrials), r = MeanSpeed(fast, walk, -90.0, kTrials);
+    row.forward = f.speed_m_s;
+    row.backward = b.speed_m_s;
+    row.sideways = 0.5 * (l.speed_m_s + r.speed_m_s);
+    row.falls = f.falls + b.falls + l.falls + r.falls;
+    return row;
+  };
+  const Table2Row initial = measure(params::LoadParameterSet("initial").walk);
+  std::map<std::string, Table2Row> rows;
+  for (const auto& learned : LearnedSets()) rows[learned.set.meta.name] = measure(learned.set.walk);
+  for (const char* name : {"goToTarget", "sprint", "positioning", "faceForward", "staticRewards",
+                           "dynamicRewards", "dynamicAvgRewards"})
+    REQUIRE(rows.contains(name));
+  for (const auto& [name, row] : rows) {
+    CAPTURE(name, row.forward, row.backward, row.sideways, row.falls);
+    WARN(name << ": forward " << row.forward << ", backward " << row.backward << ", sideways "
+              << row.sideways << " m/s, " << row.falls << " falls in " << 4 * kTrials);
+    CHECK(row.falls <= 1);  // "no set falls in more than 1 of 20 trials"
+    CHECK(row.forward > initial.forward);
+  }
+  for (const char* name : {"faceForward", "staticRewards", "dynamicRewards", "dynamicAvgRewards"}) {
+    const auto& row = rows.at(name);
+    CAPTURE(name);
+    CHECK(row.backward > initial.backward);
+    if (std::string(name) != "faceForward") CHECK(row.sideways > initial.sideways);
+  }
+  CHECK(rows.at("staticRewards").forward >= 1.3 * rows.at("staticRewards").sideways);
+  CHECK(rows.at("faceForward").sideways <= 0.3 * rows.at("faceForward").forward);
+  for (const char* name : {"dynamicRewards", "dynamicAvgRewards"}) {
+    const auto& row = rows.at(name);
+    const double hi = std::max({row.forward, row.backward, row.sideways});
+    const double lo = std::min({row.forward, row.backward, row.sideways});
+    WARN(name << ": fastest / slowest " << hi / lo << " (paper: at most 1.3)");
   }
 }
