@@ -222,13 +222,16 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   CreateLearnSchema(db);
   LearnSummary summary;
   summary.generations_total = task.generations;
-  std::map<std::string, std::pair<std::string, std::string>> fixed_now;  // role -> (name, hash)
+  struct FixedSet {
+    std::string name, hash;
+  };
+  std::map<std::string, FixedSet> fixed_now;  // by role
   for (const auto& [role, name] : task.fixed)
     fixed_now[role] = {name, LoadParameterSet(name).content_hash};
   auto record_fixed = [&] {
     for (const auto& [role, set] : fixed_now)
       db.Run("INSERT INTO learn_fixed_set (role, set_name, set_hash) VALUES (?, ?, ?)", role,
-             set.first, set.second);
+             set.name, set.hash);
   };
 
   // New run, or resume a matching one.
@@ -246,36 +249,38 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
     check("population", run->population, task.population);
     check("trials", run->trials, task.trials);
     check("seed", run->seed, task.seed);
-    std::map<std::string, std::pair<std::string, std::string>> fixed_stored;
+    std::map<std::string, FixedSet> fixed_stored;
     {
       auto q = db.Prepare("SELECT role, set_name, set_hash FROM learn_fixed_set");
       while (q.Step()) fixed_stored[q.ColumnText(0)] = {q.ColumnText(1), q.ColumnText(2)};
     }
-    if (fixed_stored.empty() && !fixed_now.empty()) {
-      // A store from before version 2 recorded no fixed sets: record today's from here on.
-      std::vector<std::string> names;
-      for (const auto& [role, set] : fixed_now) names.push_back(role + " = " + set.first);
-      log << fmt::format(
-          "learn: {} started before holowalk recorded the fixed sets; recording today's ({})\n",
-          config.db_path, core::Join(names, ", "));
-      core::Transaction tx(db);
-      record_fixed();
-      tx.Commit();
-    } else {
+    // A store from before version 2 recorded no fixed sets: it records today's from here on.
+    const bool record_legacy = fixed_stored.empty() && !fixed_now.empty();
+    if (!record_legacy) {
       for (const auto& [role, set] : fixed_now) {
         const auto it = fixed_stored.find(role);
-        check(fmt::format("fixed {} set `{}` hash", role, set.first).c_str(),
-              it == fixed_stored.end() ? std::string("(none)") : it->second.second, set.second);
+        check(fmt::format("fixed {} set `{}` hash", role, set.name).c_str(),
+              it == fixed_stored.end() ? std::string("(none)") : it->second.hash, set.hash);
       }
       for (const auto& [role, set] : fixed_stored)
         if (!fixed_now.contains(role))
-          check(fmt::format("fixed {} set", role).c_str(), set.first, std::string("(none)"));
+          check(fmt::format("fixed {} set", role).c_str(), set.name, std::string("(none)"));
     }
     if (!differ.empty())
       throw core::UsageError(
           "{} holds a different learning run ({}); resume it with its own settings or use "
           "another --db",
           config.db_path, core::Join(differ, "; "));
+    if (record_legacy) {
+      std::vector<std::string> names;
+      for (const auto& [role, set] : fixed_now) names.push_back(role + " = " + set.name);
+      log << fmt::format(
+          "learn: {} started before holowalk recorded the fixed sets; recording today's ({})\n",
+          config.db_path, core::Join(names, ", "));
+      core::Transaction tx(db);
+      record_fixed();
+      tx.Commit();
+    }
     if (run->generations != task.generations)
       db.Run("UPDATE learn_run SET generations = ? WHERE id = 1", task.generations);
   } else {
