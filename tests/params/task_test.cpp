@@ -94,15 +94,18 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
     CHECK(task.parameters.size() == 14);
     for (size_t i = 0; i < task.parameters.size(); ++i)
       CHECK(task.parameters[i].key == agent::walk::kPaperOptimisedKeys[i]);
-    // The Section 6 tasks learn on course v2 (pure-direction weighted walks), the others on
-    // course v1.
-    const bool modified = task.reward == params::RewardRule::kModified;
-    if (task.course) CHECK(task.course->label == (modified ? "course v2" : "course v1"));
+    // The holonomic Section 6 tasks learn on course v2 (pure-direction weighted walks), the
+    // others (FaceForward's turn-toward task included) on course v1.
+    const bool holonomic_modified = task.reward == params::RewardRule::kModified &&
+                                    task.policy == referee::TaskPolicy::kHolonomic;
+    if (task.course) CHECK(task.course->label == (holonomic_modified ? "course v2" : "course v1"));
   }
-  // The four Section 6 tasks differ only in their reward weighting and policy: the same
+  // The three holonomic Section 6 tasks differ only in their reward weighting: the same
   // parameters, bounds (v2) and initial step sizes, start set, course, trials and budget.
+  // (FaceForward keeps course v1 and bounds v1: its course v2 run within bounds v2 fell in every
+  // backward speed trial; runs/learn/faceforward-v2/README.md.)
   const auto dynamic = params::LoadTask("dynamicRewards");
-  for (const char* name : {"dynamicAvgRewards", "staticRewards", "faceForward"}) {
+  for (const char* name : {"dynamicAvgRewards", "staticRewards"}) {
     INFO(name);
     const auto task = params::LoadTask(name);
     CHECK(task.start_set == dynamic.start_set);
