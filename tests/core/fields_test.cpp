@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/fields.h"
+#include "tests/support/usage_error.h"
 
 namespace {
 
@@ -20,16 +21,7 @@ constexpr core::Field<Gait> kGaitFields[] = {
     {"name", &Gait::name, "", 0, 0, "label"},
 };
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    CHECK(e.kind() == core::ErrorKind::kUsage);
-    return e.what();
-  }
-  FAIL("no error thrown");
-  return {};
-}
+using test_support::UsageErrorOf;
 
 }  // namespace
 
@@ -69,21 +61,21 @@ TEST_CASE("parameter-file errors name the file, line, key, value and what is acc
           "[core][fields]") {
   SECTION("missing key") {
     const auto doc = core::Document::ParseToml("step_mm = 1\nperiod_s = 0.1\nsteps = 1\nname = \"\"\n", "g.toml");
-    const auto m = MessageOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
+    const auto m = UsageErrorOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
     CHECK_THAT(m, Catch::Contains("g.toml") && Catch::Contains("missing key `feedback`"));
   }
   SECTION("unknown key with a suggestion") {
     const auto doc = core::Document::ParseToml(
         "step_mm = 1\nperiod_s = 0.1\nsteps = 1\nfeedback = false\nname = \"\"\nstpe_mm = 3\n", "g.toml");
     core::LoadStruct<Gait>(doc, kGaitFields);
-    const auto m = MessageOf([&] { doc.RejectUnconsumed(core::FieldKeys<Gait>(kGaitFields)); });
+    const auto m = UsageErrorOf([&] { doc.RejectUnconsumed(core::FieldKeys<Gait>(kGaitFields)); });
     CHECK_THAT(m, Catch::Contains("g.toml:6") && Catch::Contains("unknown key `stpe_mm`") &&
                       Catch::Contains("did you mean `step_mm`?"));
   }
   SECTION("wrong type") {
     const auto doc = core::Document::ParseToml(
         "step_mm = \"big\"\nperiod_s = 0.1\nsteps = 1.5\nfeedback = false\nname = \"\"\n", "g.toml");
-    const auto m = MessageOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
+    const auto m = UsageErrorOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
     CHECK_THAT(m, Catch::Contains("g.toml:1") && Catch::Contains("`step_mm` = \"big\"") &&
                       Catch::Contains("a number is accepted"));
     CHECK_THAT(m, Catch::Contains("g.toml:3") && Catch::Contains("an integer is accepted"));
@@ -92,15 +84,15 @@ TEST_CASE("parameter-file errors name the file, line, key, value and what is acc
   SECTION("out of the sanity range") {
     const auto doc = core::Document::ParseToml(
         "step_mm = 500\nperiod_s = 0.1\nsteps = 1\nfeedback = false\nname = \"\"\n", "g.toml");
-    const auto m = MessageOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
+    const auto m = UsageErrorOf([&] { core::LoadStruct<Gait>(doc, kGaitFields); });
     CHECK_THAT(m, Catch::Contains("`step_mm` = 500") && Catch::Contains("[0, 200] mm"));
   }
   SECTION("invalid TOML") {
-    const auto m = MessageOf([] { core::Document::ParseToml("step_mm = = 1\n", "bad.toml"); });
+    const auto m = UsageErrorOf([] { core::Document::ParseToml("step_mm = = 1\n", "bad.toml"); });
     CHECK_THAT(m, Catch::Contains("bad.toml:1") && Catch::Contains("not valid TOML"));
   }
   SECTION("missing file") {
-    const auto m = MessageOf([] { core::Document::LoadToml("/nonexistent/walk.toml"); });
+    const auto m = UsageErrorOf([] { core::Document::LoadToml("/nonexistent/walk.toml"); });
     CHECK_THAT(m, Catch::Contains("/nonexistent/walk.toml") && Catch::Contains("no such file"));
   }
 }
