@@ -26,10 +26,14 @@ include(cmake/holowalk.cmake)
 # here: see the holowalk_version target in app/CMakeLists.txt and cmake/version.cmake.
 find_package(Git QUIET)
 
-# Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app.
+# Dependencies point one way: core <- agent <- referee <- protocols <- params <- league <-
+# reports <- app, a folder using only those before it; exec (worker processes and Slurm, on core)
+# is used by the folders that need it: params and league run workers, app serves them.
 add_subdirectory(core)
+add_subdirectory(exec)
 add_subdirectory(agent)
 add_subdirectory(referee)
+add_subdirectory(protocols)
 add_subdirectory(params)
 add_subdirectory(league)
 add_subdirectory(reports)

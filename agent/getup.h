@@ -6,7 +6,7 @@
 // their shape follows the usual one for the 3D-league Nao (front: push the chest up with the
 // arms, tuck the legs under, push back over the feet, squat, stand; back: prop up on the arms
 // behind the back, tuck the legs, bring the weight forward over the feet, squat, stand).
-// Status in holowalk's world (referee/push_recovery.h: walking on `initial`, pushed over with
+// Status in holowalk's world (protocols/push_recovery.h: walking on `initial`, pushed over with
 // 35-45 N for 0.3 s at a random step phase and heading, seeds 5000-5019): the front get-up
 // stands the robot again (torso above 0.3 m, up axis above 0.8, 1 s) in 20/20 trials in both
 // profiles, ~2.3 s (fast) / ~2.9 s (faithful) after the push; the back get-up (it sits up, then

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "app/backend_flags.h"
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
@@ -45,16 +46,7 @@ struct LeagueOptions {
   std::optional<std::string> worker;
   int standings_every = 10;
   double progress_interval_s = 10.0;
-  // Back-end.
-  std::string backend = league::kBackendLocal;
-  int max_running = 0;
-  std::string partition;
-  std::string time_limit;
-  std::vector<std::string> sbatch_options;
-  std::string results;
-  double slurm_poll_interval_s = 0.2;
-  double slurm_lost_grace_s = 3.0;
-  double slurm_status_interval_s = 10.0;
+  BackendFlags backend;
 };
 
 void PrintTables(league::LeagueStore& store) {
@@ -66,7 +58,7 @@ void PrintTables(league::LeagueStore& store) {
   std::cout.flush();
 }
 
-void Play(league::LeagueStore& store, const LeagueOptions& o) {
+void Play(league::LeagueStore& store, const LeagueOptions& o, const exec::BackendOptions& backend) {
   const league::LeagueInfo info = store.Info();
   league::RunOptions run;
   const std::string worker = o.worker ? *o.worker : info.config.worker;
@@ -78,21 +70,8 @@ void Play(league::LeagueStore& store, const LeagueOptions& o) {
   run.standings_every = o.standings_every;
   run.progress_interval_s = o.progress_interval_s;
   run.stop = &g_stop;
-  run.backend = o.backend;
-  run.slurm.max_running = o.max_running;
-  run.slurm.partition = o.partition;
-  run.slurm.time_limit = o.time_limit;
-  run.slurm.sbatch_args = o.sbatch_options;
-  run.results_dir = o.results;
-  run.task_runner = SelfExecutable();
-  run.slurm_poll_interval_s = o.slurm_poll_interval_s;
-  run.slurm_lost_grace_s = o.slurm_lost_grace_s;
-  run.slurm_status_interval_s = o.slurm_status_interval_s;
-  if (o.max_running < 0)
-    throw core::UsageError("--max-running {} is not accepted; >= 1, or 0 for no limit", o.max_running);
-  if (o.backend != league::kBackendSlurm && o.backend != league::kBackendLocal)
-    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", o.backend);
-  if (o.backend == league::kBackendLocal) {
+  run.backend = backend;
+  if (run.backend.backend == exec::Backend::kLocal) {
     const auto queued = store.OpenSlurmTasks();
     if (!queued.empty())
       std::cerr << fmt::format(
@@ -143,6 +122,7 @@ void CheckAgentsPlayable(const league::LeagueConfig& config, const core::Documen
 }
 
 void RunNew(const LeagueOptions& o) {
+  const exec::BackendOptions backend = BackendFrom(o.backend);
   core::Document doc = core::Document::LoadToml(o.config);
   if (o.jobs) doc.Set("jobs", core::FieldValue(static_cast<int64_t>(*o.jobs)), "--jobs");
   if (o.games_per_pairing)
@@ -155,12 +135,13 @@ void RunNew(const LeagueOptions& o) {
   const league::LeagueConfig config = league::LoadLeagueConfig(doc);
   if (config.worker.empty()) CheckAgentsPlayable(config, doc);
   league::LeagueStore store = league::LeagueStore::Create(o.db, config, VersionString());
-  Play(store, o);
+  Play(store, o, backend);
 }
 
 void Resume(const LeagueOptions& o) {
+  const exec::BackendOptions backend = BackendFrom(o.backend);
   league::LeagueStore store = league::LeagueStore::Open(o.db, /*read_only=*/false);
-  Play(store, o);
+  Play(store, o, backend);
 }
 
 void Status(const LeagueOptions& o) {
@@ -185,7 +166,7 @@ void Status(const LeagueOptions& o) {
 
 void Collect(const LeagueOptions& o) {
   league::LeagueStore store = league::LeagueStore::Open(o.db, /*read_only=*/false);
-  const std::string dir = o.results.empty() ? league::ResultsDirFor(o.db) : o.results;
+  const std::string dir = exec::ResultsDir(o.backend.options, o.db);
   if (!std::filesystem::is_directory(dir))
     throw core::UsageError("`{}`: no results directory; give the one the league used with --results", dir);
   const league::CollectSummary c = league::CollectResults(store, dir);
@@ -204,24 +185,8 @@ void Collect(const LeagueOptions& o) {
 
 void AddPlayOptions(CLI::App* cmd, LeagueOptions& o) {
   cmd->add_option("--jobs", o.jobs, "Games at once (default: the file's `jobs`; 0: one per core)");
-  cmd->add_option("--backend", o.backend, "Where the games run: local (worker processes here) or "
-                                          "slurm (an array job on a Slurm cluster)")
-      ->capture_default_str();
-  cmd->add_option("--max-running", o.max_running,
-                  "Slurm: at most this many games running at once (array throttle %N; 0: no limit)")
-      ->capture_default_str();
-  cmd->add_option("--partition", o.partition, "Slurm: partition (default: the cluster's default)");
-  cmd->add_option("--time-limit", o.time_limit,
-                  "Slurm: time limit of one game task, as sbatch --time takes it (default: from "
-                  "the league's game_deadline_s)");
-  cmd->add_option("--sbatch-option", o.sbatch_options,
-                  "Slurm: an extra sbatch option, e.g. --sbatch-option=--qos=long (repeatable)")
-      ->allow_extra_args(false);
-  cmd->add_option("--results", o.results,
-                  "Slurm: results directory on a file system the nodes share (default: DB.results)");
-  cmd->add_option("--slurm-poll-interval", o.slurm_poll_interval_s, "")->group("");
-  cmd->add_option("--slurm-lost-grace", o.slurm_lost_grace_s, "")->group("");
-  cmd->add_option("--slurm-status-interval", o.slurm_status_interval_s, "")->group("");
+  AddBackendFlags(cmd, o.backend,
+                  {"games", "game", "an array job", "the league's game_deadline_s"});
   cmd->add_option("--standings-every", o.standings_every, "Print the standings every N games (0: never)")
       ->capture_default_str();
   // Hidden: tests run a stand-in worker; and a shorter progress interval.
@@ -256,7 +221,7 @@ void AddLeague(CLI::App& root) {
   auto* collect = league->add_subcommand(
       "collect", "Merge a Slurm league's result files into its store (idempotent)");
   collect->add_option("--db", options->db, "League store")->capture_default_str();
-  collect->add_option("--results", options->results, "Results directory (default: DB.results)");
+  collect->add_option("--results", options->backend.options.results_dir, "Results directory (default: DB.results)");
   collect->callback([options] { Collect(*options); });
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/backend_flags.h"
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
@@ -37,14 +38,7 @@ struct LearnOptions {
   int jobs = 0;
   double deadline_s = 0;
   int attempts = 3;
-  std::string backend = "local";
-  int max_running = 0;
-  std::string partition;
-  std::string time_limit;
-  std::vector<std::string> sbatch_options;
-  std::string results;
-  double slurm_poll_interval_s = 0.2;
-  double slurm_lost_grace_s = 3.0;
+  BackendFlags backend;
 };
 
 void RunLearnCommand(const LearnOptions& o) {
@@ -71,17 +65,7 @@ void RunLearnCommand(const LearnOptions& o) {
   // by the task hash checks rather than silently mixed).
   config.worker_argv = {SelfExecutable(), "evaluate"};
   config.build = VersionString();
-  config.backend = o.backend;
-  if (o.max_running < 0)
-    throw core::UsageError("--max-running {} is not accepted; >= 1, or 0 for no limit", o.max_running);
-  config.slurm.max_running = o.max_running;
-  config.slurm.partition = o.partition;
-  config.slurm.time_limit = o.time_limit;
-  config.slurm.sbatch_args = o.sbatch_options;
-  config.results_dir = o.results;
-  config.task_runner = config.worker_argv.front();
-  config.slurm_poll_interval_s = o.slurm_poll_interval_s;
-  config.slurm_lost_grace_s = o.slurm_lost_grace_s;
+  config.backend = BackendFrom(o.backend);
   config.stop = &g_stop;
   if (const char* kill = std::getenv("HOLOWALK_TEST_KILL_AFTER_GENERATIONS"))
     config.kill_after_generations = std::atoi(kill);
@@ -136,22 +120,9 @@ void AddLearn(CLI::App& root) {
                   "Seconds per evaluation attempt (0: from the simulated time)");
   cmd->add_option("--attempts", o.attempts, "Attempts per evaluation for infrastructure failures")
       ->capture_default_str();
-  cmd->add_option("--backend", o.backend,
-                  "Where evaluations run: local (worker processes here) or slurm (one array job "
-                  "per generation on a Slurm cluster)")
-      ->capture_default_str();
-  cmd->add_option("--max-running", o.max_running,
-                  "Slurm: at most this many evaluations running at once (0: no limit)")
-      ->capture_default_str();
-  cmd->add_option("--partition", o.partition, "Slurm: partition (default: the cluster's default)");
-  cmd->add_option("--time-limit", o.time_limit,
-                  "Slurm: time limit of one evaluation task, as sbatch --time takes it");
-  cmd->add_option("--sbatch-option", o.sbatch_options,
-                  "Slurm: an extra sbatch option, e.g. --sbatch-option=--qos=long (repeatable)")
-      ->allow_extra_args(false);
-  cmd->add_option("--results", o.results, "Slurm: results directory (default: DB.results)");
-  cmd->add_option("--slurm-poll-interval", o.slurm_poll_interval_s, "")->group("");
-  cmd->add_option("--slurm-lost-grace", o.slurm_lost_grace_s, "")->group("");
+  AddBackendFlags(cmd, o.backend,
+                  {"evaluations", "evaluation", "one array job per generation",
+                   "the evaluation deadline"});
   cmd->callback([] { RunLearnCommand(o); });
 }
 

@@ -1,4 +1,4 @@
-// holowalk slurm-task MANIFEST: the body of one Slurm array task (core/slurm.h). Runs the task
+// holowalk slurm-task MANIFEST: the body of one Slurm array task (exec/slurm.h). Runs the task
 // SLURM_ARRAY_TASK_ID of the manifest the Slurm back-end wrote (the same worker command the
 // local pool runs: `holowalk game ...` or `holowalk evaluate`), and writes its result file
 // atomically into the results directory. Not for users: the back-end submits it.
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/commands.h"
-#include "core/slurm.h"
+#include "exec/slurm.h"
 
 namespace app {
 namespace {
@@ -22,7 +22,7 @@ void AddSlurmTask(CLI::App& root) {
   cmd->group("");  // hidden from --help
   cmd->add_option("MANIFEST", o.manifest, "Manifest written by the Slurm back-end")->required();
   cmd->add_option("--index", o.index, "Task index (default: SLURM_ARRAY_TASK_ID)");
-  cmd->callback([] { core::RunSlurmTask(o.manifest, o.index); });
+  cmd->callback([] { exec::RunSlurmTask(o.manifest, o.index); });
 }
 
 }  // namespace

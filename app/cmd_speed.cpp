@@ -22,14 +22,15 @@
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
-#include "core/progress.h"
+#include "exec/progress.h"
 #include "core/random.h"
 #include "core/stats.h"
 #include "core/text.h"
 #include "league/speed_store.h"
 #include "params/agent_def.h"
+#include "params/lookup.h"
 #include "params/parameter_set.h"
-#include "referee/speed_run.h"
+#include "protocols/speed_run.h"
 
 namespace app {
 namespace {
@@ -118,36 +119,27 @@ struct Walk {
   }
 };
 
-bool EndsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
+// A name is a parameter set when params/sets has it, else an agent; a path is an agent file
+// when it has [agent] name.
 Walk LoadWalk(const std::string& name_or_path) {
   Walk walk;
-  const bool is_path = name_or_path.find('/') != std::string::npos || EndsWith(name_or_path, ".toml");
   bool is_agent = false;
-  if (is_path) {
+  if (params::LooksLikePath(name_or_path)) {
     is_agent = core::Document::LoadToml(name_or_path).Has("agent.name");
   } else {
-    const auto sets = params::ListSets(params::SourceSetsDir());
-    const auto agents = params::ListAgents(params::SourceAgentsDir());
-    auto lower = [](std::string t) {
-      for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      return t;
-    };
-    const bool set_exists = std::find(sets.begin(), sets.end(), name_or_path) != sets.end();
-    bool agent_exists = false;
-    for (const auto& a : agents) agent_exists |= lower(a) == lower(name_or_path);
-    if (!set_exists && !agent_exists) {
-      std::vector<std::string> all = sets;
-      all.insert(all.end(), agents.begin(), agents.end());
+    using params::ParamsKind;
+    const auto set = params::LookUpParamsFile(ParamsKind::kSet, name_or_path);
+    const auto agent = params::LookUpParamsFile(ParamsKind::kAgent, name_or_path);
+    if (!set.found && !agent.found) {
+      std::vector<std::string> all = set.known;
+      all.insert(all.end(), agent.known.begin(), agent.known.end());
       throw core::UsageError(
           "--walk `{}` is neither a parameter set (params/sets: {}) nor an agent (params/agents: "
           "{}){}",
-          name_or_path, core::Join(sets, ", "), core::Join(agents, ", "),
+          name_or_path, core::Join(set.known, ", "), core::Join(agent.known, ", "),
           core::DidYouMean(name_or_path, all));
     }
-    is_agent = !set_exists;
+    is_agent = !set.found;
   }
   if (is_agent) {
     walk.agent = params::LoadAgentDefinition(name_or_path);
@@ -164,7 +156,7 @@ Walk LoadWalk(const std::string& name_or_path) {
 struct DirectionSummary {
   std::string label;
   double direction_deg = 0;
-  std::vector<referee::SpeedTrialResult> trials;
+  std::vector<protocols::SpeedTrialResult> trials;
   std::string set_name;  ///< the parameter set that walked (an agent's rule picks it)
 };
 
@@ -241,7 +233,7 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
     summary = league::PlayMissingSpeedTrials(
         store, trials,
         [&](const league::SpeedTrial& t) {
-          return referee::RunSpeedTrial(trial_config(t.plan.direction_deg, t.plan.seed),
+          return protocols::RunSpeedTrial(trial_config(t.plan.direction_deg, t.plan.seed),
                                         set_of_direction.at(t.plan.direction)->walk);
         },
         play, std::cerr);
@@ -293,7 +285,7 @@ void RunSpeed(const SpeedOptions& o) {
              walk.name, walk.hash, referee::ProfileName(profile), o.trials,
              o.trials == 1 ? "" : "s", o.seconds, o.seed);
   auto trial_config = [&](double direction_deg, uint64_t seed) {
-    referee::SpeedTrialConfig config;
+    protocols::SpeedTrialConfig config;
     config.profile = profile;
     config.seed = seed;
     config.direction_deg = direction_deg;
@@ -314,20 +306,20 @@ void RunSpeed(const SpeedOptions& o) {
                            "give one of them");
   std::vector<DirectionSummary> summaries;
   if (o.db.empty()) {
-    core::ProgressConfig progress_config;
+    exec::ProgressConfig progress_config;
     progress_config.unit = "trials";
-    core::ProgressPrinter progress(
+    exec::ProgressPrinter progress(
         std::cerr,
-        core::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
-                       core::ProgressPrinter::SteadyClock()(), progress_config),
-        core::ProgressPrinter::SteadyClock(), 5.0);
+        exec::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
+                       exec::ProgressPrinter::SteadyClock()(), progress_config),
+        exec::ProgressPrinter::SteadyClock(), 5.0);
     for (size_t di = 0; di < directions.size(); ++di) {
       DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}, ""};
       const params::ParameterSet& set = walk.SetFor(directions[di], o.turn);
       summary.set_name = set.meta.name;
       for (int t = 0; t < o.trials; ++t) {
         // Trial t of every direction shares its seed, so directions see the same start poses.
-        summary.trials.push_back(referee::RunSpeedTrial(
+        summary.trials.push_back(protocols::RunSpeedTrial(
             trial_config(directions[di], league::SpeedTrialSeed(o.seed, t)), set.walk));
         progress.Add();
       }

@@ -41,6 +41,9 @@ endfunction()
 # holowalk_test(FOLDER DEPS dep...): every tests/FOLDER/NAME_test.cpp becomes one Catch2
 # executable FOLDER_NAME_test, each TEST_CASE registered with CTest as "FOLDER_NAME_test: case".
 # Tags starting with "." (e.g. [.slow]) hide a case from CTest; run it by hand.
+# Test folders whose tests never run the holowalk executable (they build without waiting for it).
+set(HOLOWALK_TESTS_WITHOUT_BINARY core exec agent)
+
 function(holowalk_test folder)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   if(DEFINED HOLOWALK_TEST_FOLDERS AND NOT folder IN_LIST HOLOWALK_TEST_FOLDERS)
@@ -62,7 +65,7 @@ function(holowalk_test folder)
     target_compile_definitions(${target} PRIVATE
       HOLOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       HOLOWALK_BINARY="$<TARGET_FILE:holowalk>")
-    if(NOT folder STREQUAL "core" AND NOT folder STREQUAL "agent")
+    if(NOT folder IN_LIST HOLOWALK_TESTS_WITHOUT_BINARY)
       add_dependencies(${target} holowalk)
     endif()
     add_dependencies(holowalk_tests ${target})

@@ -1,1 +1,1 @@
-holowalk_library(league DEPS holowalk::params)
+holowalk_library(league DEPS holowalk::params holowalk::exec)

@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "core/progress.h"
+#include "exec/progress.h"
 #include "core/text.h"
-#include "core/worker_pool.h"
+#include "exec/backend.h"
 #include "league/game_record.h"
 #include "league/standings.h"
 
@@ -73,47 +73,47 @@ class Session {
   RunSummary Run() {
     const std::vector<ScheduledGame> to_play = store_.ToPlay();
     const StoreCounts before = store_.Counts();
-    core::ProgressPrinter progress(
-        log_, core::Progress(static_cast<std::size_t>(before.scheduled),
+    exec::ProgressPrinter progress(
+        log_, exec::Progress(static_cast<std::size_t>(before.scheduled),
                              static_cast<std::size_t>(before.scheduled) - to_play.size(),
-                             core::ProgressPrinter::SteadyClock()()),
-        core::ProgressPrinter::SteadyClock(), options_.progress_interval_s);
+                             exec::ProgressPrinter::SteadyClock()()),
+        exec::ProgressPrinter::SteadyClock(), options_.progress_interval_s);
     progress_ = &progress;
-    const bool slurm = options_.backend == kBackendSlurm;
-    const std::string results_dir =
-        options_.results_dir.empty() ? ResultsDirFor(store_.path()) : options_.results_dir;
+    const bool slurm = options_.backend.backend == exec::Backend::kSlurm;
+    const std::string results_dir = exec::ResultsDir(options_.backend, store_.path());
     if (slurm) {
+      const int max_running = options_.backend.slurm.max_running;
       log_ << fmt::format(
           "League \"{}\": {} games scheduled, {} to play, on Slurm ({}; results in {}) ({})\n",
           info_.config.name, before.scheduled, to_play.size(),
-          options_.slurm.max_running > 0
-              ? fmt::format("at most {} running", options_.slurm.max_running)
-              : std::string("no limit on running tasks"),
+          max_running > 0 ? fmt::format("at most {} running", max_running)
+                          : std::string("no limit on running tasks"),
           results_dir, store_.path());
     } else {
       log_ << fmt::format("League \"{}\": {} games scheduled, {} to play, {} at once ({})\n",
                           info_.config.name, before.scheduled, to_play.size(),
-                          core::WorkerPool(PoolConfig(1)).jobs(), store_.path());
+                          exec::WorkerPool(exec::LocalPoolConfig(RunnerConfigFor(results_dir))).jobs(),
+                          store_.path());
     }
 
     // A record that does not parse or answers another game is an infrastructure failure: the
     // pool's record_problem hook rejects it, so the pool retries it like a crash.
     std::map<std::uint64_t, const ScheduledGame*> by_tag;
-    std::vector<core::WorkerJob> jobs;
+    std::vector<exec::WorkerJob> jobs;
     for (const auto& g : to_play) {
-      core::WorkerJob job;
+      exec::WorkerJob job;
       job.argv = GameArgv(options_.worker, g, info_.config);
       job.deadline_s = options_.game_deadline_s;
       job.tag = static_cast<std::uint64_t>(g.game_id);
       by_tag[job.tag] = &g;
       jobs.push_back(std::move(job));
     }
-    const auto record_problem = [&](const core::WorkerJob& job, std::string_view record) {
+    const auto record_problem = [&](const exec::WorkerJob& job, std::string_view record) {
       return RecordProblem(*by_tag.at(job.tag), record);
     };
-    const auto on_result = [&](const core::JobResult& jr) {
+    const auto on_result = [&](const exec::JobResult& jr) {
       const ScheduledGame& game = *by_tag.at(jr.tag);
-      if (slurm && jr.status != core::JobStatus::kCancelled &&
+      if (slurm && jr.status != exec::JobStatus::kCancelled &&
           store_.database()
                   .QueryInt64("SELECT COUNT(*) FROM result WHERE game_id = ? AND status != 'failed'",
                               game.game_id)
@@ -130,72 +130,35 @@ class Session {
         failures.push_back(fmt::format("earlier session: {}", row.result->error));
       failures.insert(failures.end(), jr.failures.begin(), jr.failures.end());
       switch (jr.status) {
-        case core::JobStatus::kCancelled:
+        case exec::JobStatus::kCancelled:
           ++summary_.cancelled;
           if (slurm) store_.DropSlurmTasks(game.game_id);  // cancelled: nothing to wait for
           return;
-        case core::JobStatus::kFailed:
+        case exec::JobStatus::kFailed:
           if (!jr.stderr_tail.empty())
             failures.push_back(fmt::format("stderr: {}", LastLine(jr.stderr_tail)));
           Store(Failed(game, jr.attempts, failures, jr.record, jr.wall_s));
           return;
-        case core::JobStatus::kPhysicsFailure:
+        case exec::JobStatus::kPhysicsFailure:
           if (!RecordProblem(game, jr.record).empty()) {
             // Exit status 3 without a usable record: still a physics failure, final.
             GameResult r = Failed(game, jr.attempts, failures, jr.record, jr.wall_s);
             r.status = kStatusAborted;
             r.error = fmt::format("worker exited with the physics status {}: {}",
-                                  core::kWorkerExitPhysics, LastLine(jr.stderr_tail));
+                                  exec::kWorkerExitPhysics, LastLine(jr.stderr_tail));
             Store(r);
             return;
           }
           break;
-        case core::JobStatus::kOk:
+        case exec::JobStatus::kOk:
           break;
       }
       Store(FromRecord(game, ParseGameRecord(jr.record), jr.record, jr.attempts, failures));
     };
-    core::PoolSummary ps;
-    if (slurm) {
-      core::SlurmPoolConfig sc;
-      sc.slurm = options_.slurm;
-      sc.results_dir = results_dir;
-      sc.task_runner = options_.task_runner;
-      sc.job_name = "holowalk-league";
-      sc.key_prefix = kGameKeyPrefix;
-      sc.default_deadline_s = options_.game_deadline_s;
-      sc.max_attempts = std::max(1, options_.max_attempts);
-      sc.record_problem = record_problem;
-      sc.poll_interval_s = options_.slurm_poll_interval_s;
-      sc.lost_grace_s = options_.slurm_lost_grace_s;
-      sc.stop = options_.stop;
-      sc.status = [&](const std::string& line) { log_ << line << "\n"; };
-      sc.status_interval_s = options_.slurm_status_interval_s;
-      std::vector<core::SlurmTask> known;
-      for (const auto& t : store_.OpenSlurmTasks())
-        known.push_back(core::SlurmTask{static_cast<std::uint64_t>(t.game_id), t.attempt, t.job_id});
-      if (!known.empty())
-        log_ << fmt::format("Slurm: {} task(s) submitted earlier for games without a result; "
-                            "waiting for those still queued or running\n",
-                            known.size());
-      ps = core::SlurmPool(sc).Run(jobs, on_result, known,
-                                   [&](const std::vector<core::SlurmTask>& tasks) {
-                                     std::vector<SlurmTaskRow> rows;
-                                     for (const auto& t : tasks)
-                                       rows.push_back(SlurmTaskRow{
-                                           t.job_id, static_cast<std::int64_t>(t.tag), t.attempt, ""});
-                                     store_.AddSlurmTasks(rows);
-                                     log_ << fmt::format("Slurm: submitted {} task(s) as array job {}\n",
-                                                         tasks.size(),
-                                                         tasks.front().job_id.substr(
-                                                             0, tasks.front().job_id.find('_')));
-                                   });
-    } else {
-      core::WorkerPoolConfig pool_config = PoolConfig(options_.max_attempts);
-      pool_config.record_problem = record_problem;
-      core::WorkerPool pool(pool_config);
-      ps = pool.Run(jobs, on_result);
-    }
+    exec::RunnerConfig runner = RunnerConfigFor(results_dir);
+    runner.record_problem = record_problem;
+    if (slurm) AddSlurmResume(runner);
+    const exec::PoolSummary ps = exec::MakeRunner(options_.backend, runner)->Run(jobs, on_result);
     summary_.cancelled += ps.not_started;
     if (ps.stopped) summary_.interrupted = true;
     if (Stopped()) {
@@ -227,13 +190,35 @@ class Session {
     }
   }
 
-  core::WorkerPoolConfig PoolConfig(int max_attempts) const {
-    core::WorkerPoolConfig c;
-    c.jobs = options_.jobs;
-    c.default_deadline_s = options_.game_deadline_s;
-    c.max_attempts = std::max(1, max_attempts);
-    c.stop = options_.stop;
-    return c;
+  // What the league asks of its back-end: the games' deadline and retries, the stop flag.
+  exec::RunnerConfig RunnerConfigFor(const std::string& results_dir) const {
+    return exec::RunnerConfig{.jobs = options_.jobs,
+                              .default_deadline_s = options_.game_deadline_s,
+                              .max_attempts = options_.max_attempts,
+                              .stop = options_.stop,
+                              .job_name = "holowalk-league",
+                              .key_prefix = kGameKeyPrefix,
+                              .results_dir = results_dir,
+                              .status = [this](const std::string& line) { log_ << line << "\n"; }};
+  }
+
+  // Slurm: wait for the tasks an earlier session submitted, and store every new submission's
+  // task ids before it can finish (slurm_task), for the next resume.
+  void AddSlurmResume(exec::RunnerConfig& runner) {
+    for (const auto& t : store_.OpenSlurmTasks())
+      runner.known.push_back(exec::SlurmTask{static_cast<std::uint64_t>(t.game_id), t.attempt, t.job_id});
+    if (!runner.known.empty())
+      log_ << fmt::format("Slurm: {} task(s) submitted earlier for games without a result; "
+                          "waiting for those still queued or running\n",
+                          runner.known.size());
+    runner.on_submitted = [this](const std::vector<exec::SlurmTask>& tasks) {
+      std::vector<SlurmTaskRow> rows;
+      for (const auto& t : tasks)
+        rows.push_back(SlurmTaskRow{t.job_id, static_cast<std::int64_t>(t.tag), t.attempt, ""});
+      store_.AddSlurmTasks(rows);
+      log_ << fmt::format("Slurm: submitted {} task(s) as array job {}\n", tasks.size(),
+                          tasks.front().job_id.substr(0, tasks.front().job_id.find('_')));
+    };
   }
 
   void Store(const GameResult& result) {
@@ -271,7 +256,7 @@ class Session {
   std::vector<Pairing> pairings_;
   std::vector<GameRow> rows_;
   std::map<std::int64_t, std::size_t> row_index_;
-  core::ProgressPrinter* progress_ = nullptr;
+  exec::ProgressPrinter* progress_ = nullptr;
   RunSummary summary_;
   std::int64_t stored_ = 0;
 };
@@ -289,14 +274,9 @@ std::vector<std::string> GameArgv(const std::string& worker, const ScheduledGame
 
 RunSummary RunLeague(LeagueStore& store, const RunOptions& options, std::ostream& log) {
   if (options.worker.empty()) throw core::UsageError("no worker executable given for the games");
-  if (options.backend != kBackendLocal && options.backend != kBackendSlurm)
-    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", options.backend);
-  if (options.backend == kBackendSlurm && options.task_runner.empty())
-    throw core::UsageError("the Slurm back-end needs the holowalk executable for its tasks");
+  exec::CheckBackendOptions(options.backend);
   return Session(store, options, log).Run();
 }
-
-std::string ResultsDirFor(const std::string& db_path) { return db_path + ".results"; }
 
 CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir) {
   CollectSummary summary;
@@ -304,7 +284,7 @@ CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir
   std::map<std::int64_t, GameRow> rows;
   for (auto& row : store.Games()) rows[row.game.game_id] = row;
   std::vector<std::string> bad;
-  const auto files = core::ReadSlurmResults(results_dir, kGameKeyPrefix, &bad);
+  const auto files = exec::ReadSlurmResults(results_dir, kGameKeyPrefix, &bad);
   for (const auto& b : bad) summary.rejected.push_back(b);
   std::vector<GameResult> to_write;
   std::map<std::int64_t, bool> taken;  // games given a result by this collect
@@ -329,7 +309,7 @@ CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir
     }
     const ScheduledGame& game = it->second.game;
     const bool ended = f.launch_error.empty() && !f.timed_out && f.term_signal == 0;
-    const bool physics_exit = ended && f.exit_code == core::kWorkerExitPhysics;
+    const bool physics_exit = ended && f.exit_code == exec::kWorkerExitPhysics;
     if (!ended || (f.exit_code != 0 && !physics_exit)) {
       ++summary.unusable;  // a failed attempt: history, not a result
       continue;
@@ -352,7 +332,7 @@ CollectSummary CollectResults(LeagueStore& store, const std::string& results_dir
       }
       result = Failed(game, f.attempt, {}, f.record, f.wall_s);
       result.status = kStatusAborted;
-      result.error = fmt::format("worker exited with the physics status {}", core::kWorkerExitPhysics);
+      result.error = fmt::format("worker exited with the physics status {}", exec::kWorkerExitPhysics);
     }
     const auto& row = it->second;
     if ((row.result && row.result->status != kStatusFailed) || taken[game_id]) {

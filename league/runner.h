@@ -9,7 +9,7 @@
 // A set stop flag (Ctrl-C) kills the games in flight, stores nothing for them, and returns;
 // everything finished before is already stored, and `league resume` plays the rest.
 //
-// Back-ends: `local` (core::WorkerPool, `jobs` at once) or `slurm` (core::SlurmPool): the games
+// Back-ends (exec/backend.h): `local` (the worker pool, `jobs` at once) or `slurm`: the games
 // still to play go to the cluster as one array job, one task per game, each running the same
 // worker command and leaving its record as a result file RESULTS/game-ID.JOBID_TASK.json; this
 // process merges each into the store as it appears (the store keeps one writer). The submitted
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "core/slurm.h"
+#include "exec/backend.h"
 #include "league/store.h"
 
 namespace league {
@@ -37,18 +37,9 @@ struct RunOptions {
   int standings_every = 10;        ///< print the standings line every this many games (0: never)
   double progress_interval_s = 10.0;
   const std::atomic<bool>* stop = nullptr;
-  // Back-end.
-  std::string backend = "local";   ///< "local" or "slurm"
-  core::SlurmSettings slurm;       ///< partition, time limit, throttle, extra sbatch options
-  std::string results_dir;         ///< slurm: result files; empty: ResultsDirFor(store path)
-  std::string task_runner;         ///< slurm: the holowalk executable serving `slurm-task`
-  double slurm_poll_interval_s = 0.2;
-  double slurm_lost_grace_s = 3.0;
-  double slurm_status_interval_s = 10.0;
+  exec::BackendOptions backend;    ///< local or Slurm, and the Slurm settings
 };
 
-inline constexpr const char* kBackendLocal = "local";
-inline constexpr const char* kBackendSlurm = "slurm";
 /// Prefix of the result-file keys of a league's games ("game-12").
 inline constexpr const char* kGameKeyPrefix = "game-";
 
@@ -67,9 +58,6 @@ std::vector<std::string> GameArgv(const std::string& worker, const ScheduledGame
 
 /// Plays every game the store still lacks (none, failed), logging progress to `log`.
 RunSummary RunLeague(LeagueStore& store, const RunOptions& options, std::ostream& log);
-
-/// The Slurm results directory of a store: "F.results" next to the database file F.
-std::string ResultsDirFor(const std::string& db_path);
 
 struct CollectSummary {
   std::int64_t merged = 0;      ///< new results written to the store

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
-#include "core/progress.h"
+#include "exec/progress.h"
 #include "core/random.h"
 #include "core/text.h"
 #include "league/store.h"
@@ -407,11 +407,11 @@ SpeedPlaySummary PlayMissingSpeedTrials(SpeedStore& store, const std::vector<Spe
       todo.push_back(&t);
     }
   }
-  core::ProgressConfig progress_config;
+  exec::ProgressConfig progress_config;
   progress_config.unit = "trials";
-  const auto clock = core::ProgressPrinter::SteadyClock();
-  core::ProgressPrinter progress(
-      log, core::Progress(summary.planned, summary.already_done, clock(), progress_config), clock,
+  const auto clock = exec::ProgressPrinter::SteadyClock();
+  exec::ProgressPrinter progress(
+      log, exec::Progress(summary.planned, summary.already_done, clock(), progress_config), clock,
       options.progress_interval_s);
   for (const SpeedTrial* t : todo) {
     if (options.stop && options.stop->load()) {

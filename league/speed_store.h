@@ -24,7 +24,7 @@
 //                   UNIQUE (campaign, direction, trial_index)
 //   speed_result    at most one row per trial: status ok|aborted (aborted = a physics failure
 //                   ended it: final, reported apart), build, every field of
-//                   referee::SpeedTrialResult, finished_utc
+//                   protocols::SpeedTrialResult, finished_utc
 //   speed_rows      a view with one row per trial as a user reads it: walk, hashes, build,
 //                   profile, seeds, direction, trial index, seconds, distance, speed, drift,
 //                   fell, status (pending when not played), wall_s
@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "core/sqlite.h"
-#include "referee/speed_run.h"
+#include "protocols/speed_run.h"
 
 namespace league {
 
@@ -86,7 +86,7 @@ struct SpeedTrial {
 struct SpeedTrialRecord {
   std::string status;  ///< kSpeedStatusOk or kSpeedStatusAborted
   std::string build;
-  referee::SpeedTrialResult result;
+  protocols::SpeedTrialResult result;
   std::string finished_utc;
 };
 
@@ -136,8 +136,8 @@ class SpeedStore {
 /// True if the file has the speed tables with at least one campaign (used to tell stores apart).
 bool HoldsSpeedCampaign(core::Database& db);
 
-/// Plays one trial (the real one is referee::RunSpeedTrial with the trial's set and seed).
-using SpeedTrialRunner = std::function<referee::SpeedTrialResult(const SpeedTrial&)>;
+/// Plays one trial (the real one is protocols::RunSpeedTrial with the trial's set and seed).
+using SpeedTrialRunner = std::function<protocols::SpeedTrialResult(const SpeedTrial&)>;
 
 struct SpeedPlayOptions {
   std::string build;                        ///< written with every result
@@ -153,7 +153,7 @@ struct SpeedPlaySummary {
 };
 
 /// Plays the trials of `trials` that have no result yet, in order, writing each result as it
-/// ends; a progress line with an ETA goes to `log` (core::ProgressPrinter, unit "trials").
+/// ends; a progress line with an ETA goes to `log` (exec::ProgressPrinter, unit "trials").
 SpeedPlaySummary PlayMissingSpeedTrials(SpeedStore& store, const std::vector<SpeedTrial>& trials,
                                         const SpeedTrialRunner& run,
                                         const SpeedPlayOptions& options, std::ostream& log);

@@ -41,7 +41,7 @@ std::filesystem::path ResolveSet(const std::string& reference, const std::string
     return path;
   }
   std::vector<std::filesystem::path> search = set_dirs;
-  search.push_back(SourceSetsDir());
+  search.push_back(ShippedDir(ParamsKind::kSet));
   auto lookup = FindNamedFile(reference, search, NameMatch::kExact);
   if (lookup.found) return *lookup.found;
   std::vector<std::string> tried;
@@ -131,28 +131,11 @@ AgentDefinition LoadAgentDefinitionFile(const std::filesystem::path& path) {
   return ParseAgentDefinition(ReadTextFile(path, "agent file"), path.string(), path.parent_path());
 }
 
-std::filesystem::path SourceAgentsDir() {
-  return std::filesystem::path(__FILE__).parent_path() / "agents";
-}
-
-std::vector<std::string> ListAgents(const std::filesystem::path& dir) { return ListTomlStems(dir); }
-
 AgentDefinition LoadAgentDefinition(const std::string& name_or_path,
                                     const std::vector<std::filesystem::path>& dirs) {
-  if (LooksLikePath(name_or_path)) {
-    if (!std::filesystem::is_regular_file(name_or_path))
-      throw core::UsageError("agent file `{}` does not exist", name_or_path);
-    return LoadAgentDefinitionFile(name_or_path);
-  }
-  std::vector<std::filesystem::path> search = dirs;
-  search.push_back(SourceAgentsDir());
-  const auto lookup = FindNamedFile(name_or_path, search, NameMatch::kIgnoreCase);
-  if (lookup.found) return LoadAgentDefinitionFile(*lookup.found);
-  throw core::UsageError("no agent `{}` in {} (agents there: {}){}; an agent is a file "
-                         "params/agents/NAME.toml, or pass a path",
-                         name_or_path, core::Join(lookup.searched, ", "),
-                         lookup.known.empty() ? "none" : core::Join(lookup.known, ", "),
-                         core::DidYouMean(Lower(name_or_path), lookup.known));
+  if (LooksLikePath(name_or_path) && !std::filesystem::is_regular_file(name_or_path))
+    throw core::UsageError("agent file `{}` does not exist", name_or_path);
+  return LoadAgentDefinitionFile(FindParamsFile(ParamsKind::kAgent, name_or_path, dirs));
 }
 
 agent::SoccerAgentConfig SoccerConfigFor(const AgentDefinition& definition,

@@ -58,17 +58,10 @@ AgentDefinition ParseAgentDefinition(std::string_view text, const std::string& s
 /// Loads an agent file; set names are looked up in the file's ../sets, then params/sets.
 AgentDefinition LoadAgentDefinitionFile(const std::filesystem::path& path);
 
-/// The source tree's params/agents directory (compiled in).
-std::filesystem::path SourceAgentsDir();
-
-/// Loads an agent by name (case-insensitive: NAME.toml in `dirs`, then params/agents) or by path
-/// (anything with a '/' or ending in .toml). An unknown name lists the agents, with a
-/// did-you-mean.
+/// Loads an agent by name (case-insensitive: NAME.toml in `dirs`, then the shipped
+/// params/agents) or by path (anything with a '/' or ending in .toml): params/lookup.h.
 AgentDefinition LoadAgentDefinition(const std::string& name_or_path,
                                     const std::vector<std::filesystem::path>& dirs = {});
-
-/// Agent file stems (*.toml) in a directory, sorted.
-std::vector<std::string> ListAgents(const std::filesystem::path& dir);
 
 /// The soccer agent configuration of a definition, for a team name.
 agent::SoccerAgentConfig SoccerConfigFor(const AgentDefinition& definition,

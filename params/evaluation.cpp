@@ -10,8 +10,8 @@
 #include "core/random.h"
 #include "core/text.h"
 #include "params/parameter_set.h"
-#include "referee/course.h"
-#include "referee/tasks.h"
+#include "protocols/course.h"
+#include "protocols/tasks.h"
 
 namespace params {
 
@@ -104,7 +104,7 @@ ScoredTrial AllFallenTrial(const Task& task, uint64_t seed, const RewardWeights&
   t.seed = seed;
   switch (task.scenario) {
     case TaskScenario::kCourse:
-      t.rewards = ScoreCourse(referee::AllFallenSegments(*task.course), task.reward, weights);
+      t.rewards = ScoreCourse(protocols::AllFallenSegments(*task.course), task.reward, weights);
       break;
     case TaskScenario::kSprint:
       t.rewards = ScoreSegments({0.0}, {true});
@@ -297,25 +297,25 @@ EvaluationRecord RecordFromJson(const json& j) {
   return r;
 }
 
-referee::TaskWalkSets TaskSets(const Task& task, const agent::walk::WalkParams& candidate) {
+agent::behavior::TaskWalkSets TaskSets(const Task& task, const agent::walk::WalkParams& candidate) {
   auto fixed = [&](const char* role) -> std::optional<agent::walk::WalkParams> {
     const auto it = task.fixed.find(role);
     if (it == task.fixed.end()) return std::nullopt;
     return LoadParameterSet(it->second).walk;
   };
-  referee::TaskWalkSets sets;
+  agent::behavior::TaskWalkSets sets;
   sets.go_to_target = candidate;
   switch (task.role) {
-    case referee::TaskSetRole::kGoToTarget:
+    case agent::behavior::TaskSetRole::kGoToTarget:
       sets.sprint = fixed("sprint");
       sets.positioning = fixed("positioning");
       break;
-    case referee::TaskSetRole::kSprint:
+    case agent::behavior::TaskSetRole::kSprint:
       if (auto g = fixed("goToTarget")) sets.go_to_target = *g;
       sets.sprint = candidate;
       sets.positioning = fixed("positioning");
       break;
-    case referee::TaskSetRole::kPositioning:
+    case agent::behavior::TaskSetRole::kPositioning:
       if (auto g = fixed("goToTarget")) sets.go_to_target = *g;
       sets.sprint = fixed("sprint");
       sets.positioning = candidate;
@@ -350,7 +350,7 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return r;
   }
-  const referee::TaskWalkSets sets = TaskSets(task, candidate);
+  const agent::behavior::TaskWalkSets sets = TaskSets(task, candidate);
   EvaluationRecord r = BaseRecord(task, job);
   std::vector<ScoredTrial> trials;
   for (uint64_t seed : r.seeds) {
@@ -358,11 +358,11 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
     t.seed = seed;
     switch (task.scenario) {
       case TaskScenario::kCourse: {
-        referee::CourseRunConfig config;
+        protocols::CourseRunConfig config;
         config.profile = job.profile;
         config.seed = seed;
         config.policy = task.policy;
-        const auto run = referee::RunCourse(*task.course, config, sets);
+        const auto run = protocols::RunCourse(*task.course, config, sets);
         t.rewards = ScoreCourse(run.segments, task.reward, job.weights);
         t.physics_failure = run.physics_failure;
         t.error = run.error;
@@ -370,11 +370,11 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
         break;
       }
       case TaskScenario::kSprint: {
-        referee::SprintConfig config;
+        protocols::SprintConfig config;
         config.profile = job.profile;
         config.seed = seed;
         config.walk_s = task.seconds;
-        const auto run = referee::RunSprint(config, candidate);
+        const auto run = protocols::RunSprint(config, candidate);
         const double distance = run.physics_failure ? 0.0 : run.distance_m;
         t.rewards = ScoreSegments({distance}, {run.falls > 0 || run.physics_failure});
         t.physics_failure = run.physics_failure;
@@ -386,12 +386,12 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
         std::vector<double> rewards;
         std::vector<bool> fell;
         for (int k = 0; k < task.poses; ++k) {
-          referee::DriveBallConfig config;
+          protocols::DriveBallConfig config;
           config.profile = job.profile;
           config.seed = core::DeriveSeed(seed, static_cast<uint64_t>(k));
           config.policy = task.policy;
           config.seconds = task.seconds;
-          const auto run = referee::RunDriveBall(config, sets);
+          const auto run = protocols::RunDriveBall(config, sets);
           rewards.push_back(run.progress_m - kFallPenalty * run.falls);
           fell.push_back(run.falls > 0);
           if (run.physics_failure) {

@@ -104,7 +104,7 @@ EvaluationRecord RecordFromJson(const nlohmann::json& json);
 
 /// The walk sets of the agent under test: the candidate in the task's role, the fixed sets in
 /// theirs.
-referee::TaskWalkSets TaskSets(const Task& task, const agent::walk::WalkParams& candidate);
+agent::behavior::TaskWalkSets TaskSets(const Task& task, const agent::walk::WalkParams& candidate);
 /// The candidate's walk parameters from a job (values over the start set, or the set text).
 agent::walk::WalkParams CandidateWalk(const Task& task, const EvaluationJob& job);
 

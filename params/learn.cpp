@@ -14,12 +14,13 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/progress.h"
+#include "exec/progress.h"
 #include "core/random.h"
 #include "core/sqlite.h"
 #include "core/text.h"
-#include "core/worker_pool.h"
+#include "exec/backend.h"
 #include "params/evaluation.h"
+#include "params/lookup.h"
 #include "params/parameter_set.h"
 
 namespace params {
@@ -206,6 +207,7 @@ void CreateLearnSchema(core::Database& db) { core::Migrate(db, kMigrations); }
 
 LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   if (config.worker_argv.empty()) throw core::RuntimeError("learn: no worker command configured");
+  exec::CheckBackendOptions(config.backend);
   const Task task = ResolveTask(config);
   const ParameterSet start = LoadParameterSet(task.start_set);
   const CmaesConfig cmaes_config = CmaesConfigFor(task, start.walk);
@@ -215,8 +217,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
   const std::string weighting_name(RewardWeightingName(task.weighting));
   // The worker gets the task by absolute path when it is a file, so it finds the same one.
   std::string task_ref = config.task;
-  if (task_ref.find('/') != std::string::npos || task_ref.ends_with(".toml"))
-    task_ref = std::filesystem::absolute(task_ref).string();
+  if (LooksLikePath(task_ref)) task_ref = std::filesystem::absolute(task_ref).string();
 
   core::Database db(config.db_path);
   CreateLearnSchema(db);
@@ -294,7 +295,7 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
         task.course ? std::optional<std::string>(task.course->label) : std::nullopt,
         task.course ? std::optional<std::string>(task.course->content_hash) : std::nullopt,
         std::string(TaskScenarioName(task.scenario)), std::string(RewardRuleName(task.reward)),
-        weighting_name, std::string(referee::TaskPolicyName(task.policy)),
+        weighting_name, std::string(agent::behavior::TaskPolicyName(task.policy)),
         std::string(RoleName(task.role)), task.start_set, start.content_hash, keys_text,
         task.population, task.generations, task.trials, task.seed, profile_name, config.build,
         NowUtc());
@@ -348,19 +349,17 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
       task.name, TaskScenarioName(task.scenario),
       task.course ? ", " + task.course->label : std::string(), RewardRuleName(task.reward),
       task.reward == RewardRule::kModified ? " (" + weighting_name + " weights)" : std::string(),
-      referee::TaskPolicyName(task.policy), RoleName(task.role), start.meta.name,
+      agent::behavior::TaskPolicyName(task.policy), RoleName(task.role), start.meta.name,
       task.parameters.size(), task.population, task.generations, task.trials, task.seed,
       profile_name, sim_s, deadline, config.db_path);
   if (done > 0) log << fmt::format("learn: resuming after generation {}\n", done);
 
-  core::WorkerPoolConfig pool_config;
-  pool_config.jobs = config.jobs;
-  pool_config.default_deadline_s = deadline;
-  pool_config.max_attempts = config.max_attempts;
-  pool_config.stop = config.stop;
-  if (config.backend != "local" && config.backend != "slurm")
-    throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", config.backend);
-  pool_config.record_problem = [](const core::WorkerJob& job, std::string_view record) {
+  exec::RunnerConfig runner_config;
+  runner_config.jobs = config.jobs;
+  runner_config.default_deadline_s = deadline;
+  runner_config.max_attempts = config.max_attempts;
+  runner_config.stop = config.stop;
+  runner_config.record_problem = [](const exec::WorkerJob& job, std::string_view record) {
     try {
       const auto r = RecordFromJson(json::parse(record));
       if (r.index != static_cast<int>(job.tag))
@@ -370,46 +369,32 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
       return fmt::format("unusable record: {}", e.what());
     }
   };
-  core::WorkerPool pool(pool_config);
-  const bool slurm = config.backend == "slurm";
-  core::SlurmPoolConfig slurm_config;
-  if (slurm) {
-    if (config.task_runner.empty())
-      throw core::UsageError("the Slurm back-end needs the holowalk executable for its tasks");
-    slurm_config.slurm = config.slurm;
-    slurm_config.results_dir =
-        config.results_dir.empty() ? config.db_path + ".results" : config.results_dir;
-    slurm_config.task_runner = config.task_runner;
-    slurm_config.job_name = "holowalk-learn";
-    slurm_config.default_deadline_s = deadline;
-    slurm_config.max_attempts = config.max_attempts;
-    slurm_config.record_problem = pool_config.record_problem;
-    slurm_config.poll_interval_s = config.slurm_poll_interval_s;
-    slurm_config.lost_grace_s = config.slurm_lost_grace_s;
-    slurm_config.stop = config.stop;
-    slurm_config.ledger = true;  // a resume waits for the evaluations still queued or running
+  runner_config.job_name = "holowalk-learn";
+  runner_config.results_dir = exec::ResultsDir(config.backend, config.db_path);
+  runner_config.ledger = true;  // Slurm: a resume waits for the evaluations still queued or running
+  runner_config.status = [&log](const std::string& line) { log << line << "\n"; };
+  if (config.backend.backend == exec::Backend::kSlurm)
     log << fmt::format("learn: evaluations run on Slurm, one array job per generation{}; "
                        "results in {}\n",
-                       config.slurm.max_running > 0
-                           ? fmt::format(" (at most {} running)", config.slurm.max_running)
+                       config.backend.slurm.max_running > 0
+                           ? fmt::format(" (at most {} running)", config.backend.slurm.max_running)
                            : std::string(),
-                       slurm_config.results_dir);
-  }
+                       runner_config.results_dir);
 
-  core::ProgressConfig progress_config;
+  exec::ProgressConfig progress_config;
   progress_config.unit = "evaluations";
-  core::ProgressPrinter progress(
+  exec::ProgressPrinter progress(
       log,
-      core::Progress(static_cast<size_t>(task.generations) * task.population,
+      exec::Progress(static_cast<size_t>(task.generations) * task.population,
                      static_cast<size_t>(done) * task.population,
-                     core::ProgressPrinter::SteadyClock()(), progress_config),
-      core::ProgressPrinter::SteadyClock(), config.progress_interval_s);
+                     exec::ProgressPrinter::SteadyClock()(), progress_config),
+      exec::ProgressPrinter::SteadyClock(), config.progress_interval_s);
 
   for (int g = done; g < task.generations; ++g) {
     const auto wall_start = std::chrono::steady_clock::now();
     const auto candidates = cmaes.Ask();
     std::vector<EvaluationJob> jobs;
-    std::vector<core::WorkerJob> worker_jobs;
+    std::vector<exec::WorkerJob> worker_jobs;
     for (size_t i = 0; i < candidates.size(); ++i) {
       EvaluationJob job;
       job.task = task_ref;
@@ -424,24 +409,24 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
       jobs.push_back(job);
       std::string stdin_text = JobToJson(job, task).dump();
       // Flag overrides the worker must apply too: the start set.
-      worker_jobs.push_back(core::WorkerJob{config.worker_argv, std::move(stdin_text), 0.0, i});
+      worker_jobs.push_back(exec::WorkerJob{config.worker_argv, std::move(stdin_text), 0.0, i});
     }
     std::vector<EvaluationRecord> records(candidates.size());
     std::vector<int> attempts(candidates.size(), 0);
     int failed = 0;
-    const auto on_result = [&](const core::JobResult& result) {
+    const auto on_result = [&](const exec::JobResult& result) {
       attempts[result.index] = result.attempts;
       const auto& job = jobs[result.index];
-      if (result.status == core::JobStatus::kOk) {
+      if (result.status == exec::JobStatus::kOk) {
         records[result.index] = RecordFromJson(json::parse(result.record));
-      } else if (result.status == core::JobStatus::kFailed && result.exit_code == 2) {
+      } else if (result.status == exec::JobStatus::kFailed && result.exit_code == 2) {
         // A usage error in a worker is the run's configuration, not this candidate: stop.
         throw core::UsageError("learn: the worker refused candidate {} of generation {}: {}",
                                result.index, g + 1, result.stderr_tail);
-      } else if (result.status != core::JobStatus::kCancelled) {
+      } else if (result.status != exec::JobStatus::kCancelled) {
         ++failed;
         const std::string why = result.failures.empty()
-                                    ? std::string(core::JobStatusName(result.status))
+                                    ? std::string(exec::JobStatusName(result.status))
                                     : core::Join(result.failures, "; ");
         log << fmt::format(
             "learn: generation {} candidate {} failed ({}); scored as falling on "
@@ -452,14 +437,10 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
       }
       progress.Add();
     };
-    core::PoolSummary pool_summary;
-    if (slurm) {
-      core::SlurmPoolConfig generation_config = slurm_config;
-      generation_config.key_prefix = fmt::format("gen-{}-cand-", g);
-      pool_summary = core::SlurmPool(generation_config).Run(worker_jobs, on_result);
-    } else {
-      pool_summary = pool.Run(worker_jobs, on_result);
-    }
+    exec::RunnerConfig generation_config = runner_config;
+    generation_config.key_prefix = fmt::format("gen-{}-cand-", g);
+    const exec::PoolSummary pool_summary =
+        exec::MakeRunner(config.backend, generation_config)->Run(worker_jobs, on_result);
     if (pool_summary.stopped) {
       summary.interrupted = true;
       log << fmt::format(

@@ -1,7 +1,7 @@
 #pragma once
 // `holowalk learn`: CMA-ES on a learning task (DESIGN 6.3-6.4, 7). Each generation's candidates
 // are evaluated by worker processes (`holowalk evaluate`, params/evaluation.h) through
-// core::WorkerPool with a deadline; a candidate whose worker fails for infrastructure reasons
+// exec::WorkerPool with a deadline; a candidate whose worker fails for infrastructure reasons
 // after its retries scores as falling on every segment. After each generation one SQLite
 // transaction stores the optimiser state (Cmaes::Serialize), every candidate (values, seed,
 // status, fitness, directional rewards, record), the generation's summary, the best so far and
@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "core/slurm.h"
+#include "exec/backend.h"
 #include "core/sqlite.h"
 #include "params/cmaes.h"
 #include "params/reward_weights.h"
@@ -63,16 +63,12 @@ struct LearnConfig {
   /// Testing hook: raise SIGKILL right after committing this generation (1-based count).
   std::optional<int> kill_after_generations;
   double progress_interval_s = 10.0;
-  /// Back-end: "local" (the worker pool, `jobs` at once) or "slurm" (each generation's
-  /// evaluations as one array job, core/slurm.h; result files in `results_dir`, by default
-  /// DB.results, keyed "gen-G-cand-I"). The records, and so the run, are the same either way.
-  /// A resume takes the finished evaluations of the interrupted generation from their files.
-  std::string backend = "local";
-  core::SlurmSettings slurm;
-  std::string results_dir;
-  std::string task_runner;  ///< the holowalk executable serving `slurm-task`
-  double slurm_poll_interval_s = 0.2;
-  double slurm_lost_grace_s = 3.0;
+  /// Back-end (exec/backend.h): local (the worker pool, `jobs` at once) or Slurm (each
+  /// generation's evaluations as one array job; result files in the results directory, by
+  /// default DB.results, keyed "gen-G-cand-I"). The records, and so the run, are the same
+  /// either way. A resume takes the finished evaluations of the interrupted generation from
+  /// their files.
+  exec::BackendOptions backend;
 };
 
 struct LearnSummary {

@@ -1,8 +1,12 @@
 #pragma once
-// Finding a params file by name or by path: the shared lookup behind agents, parameter sets and
-// tasks. A name ("initial") is looked up as NAME.toml in a list of folders, in order; anything
-// with a '/' or ending in ".toml" is a path. A failed lookup reports the folders searched and the
-// names found there, for the caller's message and did-you-mean.
+// Finding a params file by name or by path: the one lookup behind parameter sets, agents, tasks
+// and courses. A name ("initial") is looked up as NAME.toml in a list of folders, in order, then
+// in the shipped folder of its kind; anything with a '/' or ending in ".toml" is a path. A failed
+// lookup names the kind, the folders searched, the names found there and a did-you-mean.
+//
+// The shipped folders live under one params folder: $HOLOWALK_PARAMS_DIR when it is set (a copy
+// of params/ moved elsewhere), else the source tree's params/ the build was configured from
+// (compiled in by CMake: params/CMakeLists.txt).
 
 #include <filesystem>
 #include <optional>
@@ -40,5 +44,23 @@ struct NameLookup {
 /// Looks `name` up as a *.toml stem in `dirs`, in order; the first match wins.
 NameLookup FindNamedFile(std::string_view name, const std::vector<std::filesystem::path>& dirs,
                          NameMatch match);
+
+/// The kinds of params files a name can stand for.
+enum class ParamsKind { kSet, kAgent, kTask, kCourse };
+
+/// The shipped params folder: $HOLOWALK_PARAMS_DIR when set, else the source tree's params/.
+std::filesystem::path ParamsDir();
+/// The shipped folder of one kind: ParamsDir()/sets, agents, tasks or courses.
+std::filesystem::path ShippedDir(ParamsKind kind);
+
+/// Looks a name up in `dirs` and then the kind's shipped folder (sets and courses match the stem
+/// exactly, agents and tasks ignoring case); a path is `found` as given, unchecked.
+NameLookup LookUpParamsFile(ParamsKind kind, std::string_view name_or_path,
+                            const std::vector<std::filesystem::path>& dirs = {});
+
+/// The file `name_or_path` stands for (LookUpParamsFile), or a usage error:
+/// "no task `x` in DIRS (tasks there: a, b); did you mean `y`?".
+std::filesystem::path FindParamsFile(ParamsKind kind, std::string_view name_or_path,
+                                     const std::vector<std::filesystem::path>& dirs = {});
 
 }  // namespace params

@@ -59,24 +59,9 @@ ParameterSet LoadParameterSetFile(const std::filesystem::path& path) {
   return ParseParameterSet(ReadTextFile(path, "parameter set"), path.string());
 }
 
-std::filesystem::path SourceSetsDir() {
-  // This file lives in <source>/params/; the sets beside it in params/sets.
-  return std::filesystem::path(__FILE__).parent_path() / "sets";
-}
-
-std::vector<std::string> ListSets(const std::filesystem::path& dir) { return ListTomlStems(dir); }
-
 ParameterSet LoadParameterSet(const std::string& name_or_path,
                               const std::vector<std::filesystem::path>& dirs) {
-  if (LooksLikePath(name_or_path)) return LoadParameterSetFile(name_or_path);
-  std::vector<std::filesystem::path> search = dirs;
-  search.push_back(SourceSetsDir());
-  const auto lookup = FindNamedFile(name_or_path, search, NameMatch::kExact);
-  if (lookup.found) return LoadParameterSetFile(*lookup.found);
-  throw core::UsageError("no parameter set `{}` in {} (sets there: {}){}", name_or_path,
-                         core::Join(lookup.searched, ", "),
-                         lookup.known.empty() ? "none" : core::Join(lookup.known, ", "),
-                         core::DidYouMean(name_or_path, lookup.known));
+  return LoadParameterSetFile(FindParamsFile(ParamsKind::kSet, name_or_path, dirs));
 }
 
 std::string SaveParameterSet(const ParameterSet& set) {

@@ -40,17 +40,10 @@ ParameterSet ParseParameterSet(std::string_view text, const std::string& source)
 /// Loads a set file by path.
 ParameterSet LoadParameterSetFile(const std::filesystem::path& path);
 
-/// The source tree's params/sets directory (compiled in).
-std::filesystem::path SourceSetsDir();
-
-/// Loads a set by name ("initial": NAME.toml searched in `dirs`, then in the source tree's
-/// params/sets) or by path (anything with a '/' or ending in .toml). An unknown name lists the
-/// sets found, with a did-you-mean.
+/// Loads a set by name ("initial": NAME.toml searched in `dirs`, then in the shipped
+/// params/sets) or by path (anything with a '/' or ending in .toml): params/lookup.h.
 ParameterSet LoadParameterSet(const std::string& name_or_path,
                               const std::vector<std::filesystem::path>& dirs = {});
-
-/// Names of the sets (*.toml stems) in a directory, sorted.
-std::vector<std::string> ListSets(const std::filesystem::path& dir);
 
 /// Canonical TOML text: [meta] then [walk], every key in field-list order, with units and
 /// meanings as comments. Parsing it gives back the same set.

@@ -12,6 +12,7 @@
 #include "core/hash.h"
 #include "core/problems.h"
 #include "core/text.h"
+#include "params/course_file.h"
 #include "params/lookup.h"
 
 namespace params {
@@ -41,10 +42,10 @@ constexpr std::array<std::pair<std::string_view, RewardRule>, 4> kRules = {{
     {"distance", RewardRule::kDistance},
     {"ball-progress", RewardRule::kBallProgress},
 }};
-constexpr std::array<std::pair<std::string_view, referee::TaskSetRole>, 3> kRoles = {{
-    {"goToTarget", referee::TaskSetRole::kGoToTarget},
-    {"sprint", referee::TaskSetRole::kSprint},
-    {"positioning", referee::TaskSetRole::kPositioning},
+constexpr std::array<std::pair<std::string_view, agent::behavior::TaskSetRole>, 3> kRoles = {{
+    {"goToTarget", agent::behavior::TaskSetRole::kGoToTarget},
+    {"sprint", agent::behavior::TaskSetRole::kSprint},
+    {"positioning", agent::behavior::TaskSetRole::kPositioning},
 }};
 
 std::string Origin(const core::Document& doc, const std::string& key) {
@@ -66,13 +67,13 @@ std::string_view RewardRuleName(RewardRule rule) {
   return "?";
 }
 
-std::string_view RoleName(referee::TaskSetRole role) {
+std::string_view RoleName(agent::behavior::TaskSetRole role) {
   for (const auto& [n, e] : kRoles)
     if (e == role) return n;
   return "?";
 }
 
-referee::TaskSetRole RoleByName(std::string_view name) {
+agent::behavior::TaskSetRole RoleByName(std::string_view name) {
   return ByName("role", name, "set role", kRoles);
 }
 
@@ -111,7 +112,7 @@ Task ParseTask(std::string_view text, const std::string& source) {
     task.reward =
         ByName("reward", doc.GetString("task.reward"), Origin(doc, "task.reward"), kRules);
   });
-  attempt([&] { task.policy = referee::TaskPolicyByName(doc.GetString("task.policy")); });
+  attempt([&] { task.policy = agent::behavior::TaskPolicyByName(doc.GetString("task.policy")); });
   attempt([&] {
     task.role = ByName("role", doc.GetString("task.role"), Origin(doc, "task.role"), kRoles);
   });
@@ -154,7 +155,7 @@ Task ParseTask(std::string_view text, const std::string& source) {
           if (name.find('/') != std::string::npos && !std::filesystem::path(name).is_absolute() &&
               source.find('/') != std::string::npos)
             name = (std::filesystem::path(source).parent_path() / name).string();
-          task.course = referee::LoadCourse(name);
+          task.course = params::LoadCourse(name);
         });
       }
       if (task.reward != RewardRule::kCourse && task.reward != RewardRule::kModified)
@@ -179,13 +180,13 @@ Task ParseTask(std::string_view text, const std::string& source) {
   if (task.reward != RewardRule::kModified && doc.Has("task.rewards"))
     problems.push_back("`task.rewards` (the reward weighting) is only for reward = \"modified\"");
   if (task.reward == RewardRule::kModified && task.course) {
-    for (const auto d : {referee::WalkDirection::kForward, referee::WalkDirection::kBackward,
-                         referee::WalkDirection::kSideways}) {
+    for (const auto d : {protocols::WalkDirection::kForward, protocols::WalkDirection::kBackward,
+                         protocols::WalkDirection::kSideways}) {
       if (std::none_of(task.course->segments.begin(), task.course->segments.end(),
-                       [&](const referee::CourseSegment& s) { return s.direction == d; }))
+                       [&](const protocols::CourseSegment& s) { return s.direction == d; }))
         problems.push_back(fmt::format(
             "the modified reward needs a course segment with direction = \"{}\"; {} has none",
-            referee::WalkDirectionName(d), task.course_name));
+            protocols::WalkDirectionName(d), task.course_name));
     }
   }
   // The learned set's role must be one the switching uses; the other roles come from [fixed].
@@ -195,10 +196,10 @@ Task ParseTask(std::string_view text, const std::string& source) {
   if (task.scenario == TaskScenario::kSprint && !task.fixed.empty())
     problems.push_back(
         "a sprint task learns one set in isolation (paper 5.2); it takes no [fixed]");
-  if (task.scenario != TaskScenario::kSprint && task.role != referee::TaskSetRole::kGoToTarget &&
+  if (task.scenario != TaskScenario::kSprint && task.role != agent::behavior::TaskSetRole::kGoToTarget &&
       !task.fixed.count("goToTarget"))
     problems.push_back("learning a sprint or positioning set needs [fixed] goToTarget");
-  if (task.role == referee::TaskSetRole::kPositioning && !task.fixed.count("sprint"))
+  if (task.role == agent::behavior::TaskSetRole::kPositioning && !task.fixed.count("sprint"))
     problems.push_back("learning a positioning set needs [fixed] sprint (Final's switching)");
 
   // Optimised parameters.
@@ -263,19 +264,8 @@ Task LoadTaskFile(const std::filesystem::path& path) {
   return ParseTask(ReadTextFile(path, "task file"), path.string());
 }
 
-std::filesystem::path SourceTasksDir() {
-  return std::filesystem::path(__FILE__).parent_path() / "tasks";
-}
-
-std::vector<std::string> ListTasks(const std::filesystem::path& dir) { return ListTomlStems(dir); }
-
 Task LoadTask(const std::string& name_or_path) {
-  if (LooksLikePath(name_or_path)) return LoadTaskFile(name_or_path);
-  const auto lookup = FindNamedFile(name_or_path, {SourceTasksDir()}, NameMatch::kIgnoreCase);
-  if (lookup.found) return LoadTaskFile(*lookup.found);
-  throw core::UsageError("unknown task `{}`{}; tasks in {}: {}", name_or_path,
-                         core::DidYouMean(name_or_path, lookup.known), SourceTasksDir().string(),
-                         core::Join(lookup.known, ", "));
+  return LoadTaskFile(FindParamsFile(ParamsKind::kTask, name_or_path));
 }
 
 agent::walk::WalkParams ApplyCandidate(const Task& task, const agent::walk::WalkParams& base,
@@ -326,7 +316,7 @@ double TargetReward(double d_target_m, double t_total_s, double t_taken_s, bool 
 
 double StopReward(double d_moved_m, bool fell) { return -d_moved_m - (fell ? kFallPenalty : 0.0); }
 
-TrialRewards ScoreCourse(const std::vector<referee::SegmentMeasurement>& segments, RewardRule rule,
+TrialRewards ScoreCourse(const std::vector<protocols::SegmentMeasurement>& segments, RewardRule rule,
                          const RewardWeights& weights) {
   HOLOWALK_CHECK(rule == RewardRule::kCourse || rule == RewardRule::kModified,
                  "ScoreCourse with reward {}", RewardRuleName(rule));
@@ -343,16 +333,16 @@ TrialRewards ScoreCourse(const std::vector<referee::SegmentMeasurement>& segment
     const double positive =
         s.stop ? 0.0 : TargetReward(s.d_target_m, s.duration_s, s.t_taken_s, false);
     switch (s.direction) {
-      case referee::WalkDirection::kForward:
+      case protocols::WalkDirection::kForward:
         out.modified.directional.forward_m = positive;
         break;
-      case referee::WalkDirection::kBackward:
+      case protocols::WalkDirection::kBackward:
         out.modified.directional.backward_m = positive;
         break;
-      case referee::WalkDirection::kSideways:
+      case protocols::WalkDirection::kSideways:
         out.modified.directional.sideways_m = positive;
         break;
-      case referee::WalkDirection::kNone:
+      case protocols::WalkDirection::kNone:
         break;
     }
     if (s.fell) out.modified.negative -= kFallPenalty;

@@ -9,7 +9,7 @@
 //   name = "goToTarget"
 //   description = "..."
 //   scenario = "course"          # course | sprint | drive-ball
-//   course = "course-v1"         # course scenario: a course name or path (referee/course.h)
+//   course = "course-v1"         # course scenario: a course name or path (params/course_file.h)
 //   reward = "course"            # course (Eq. 1 + 2 on every segment) | modified (Section 6)
 //                                # | distance (sprint) | ball-progress (driveBallToGoal2)
 //   rewards = "static"           # modified only: static | dynamic | dynamic-average
@@ -59,7 +59,7 @@
 
 #include "agent/walk/walk_params.h"
 #include "params/reward_weights.h"
-#include "referee/course.h"
+#include "protocols/course.h"
 
 namespace params {
 
@@ -85,11 +85,11 @@ struct Task {
   std::string description;
   TaskScenario scenario = TaskScenario::kCourse;
   std::string course_name;  ///< course scenario
-  std::optional<referee::Course> course;
+  std::optional<protocols::Course> course;
   RewardRule reward = RewardRule::kCourse;
   RewardWeighting weighting = RewardWeighting::kStatic;
-  referee::TaskPolicy policy = referee::TaskPolicy::kTurnToward;
-  referee::TaskSetRole role = referee::TaskSetRole::kGoToTarget;
+  agent::behavior::TaskPolicy policy = agent::behavior::TaskPolicy::kTurnToward;
+  agent::behavior::TaskSetRole role = agent::behavior::TaskSetRole::kGoToTarget;
   std::string start_set;                     ///< name or path
   std::map<std::string, std::string> fixed;  ///< role name -> set name or path
   int trials = 1;
@@ -109,14 +109,13 @@ struct Task {
 
 Task ParseTask(std::string_view text, const std::string& source);
 Task LoadTaskFile(const std::filesystem::path& path);
-std::filesystem::path SourceTasksDir();
-/// By name (case-insensitive NAME.toml in params/tasks) or by path ('/' or .toml).
+/// By name (case-insensitive NAME.toml in the shipped params/tasks) or by path ('/' or .toml):
+/// params/lookup.h.
 Task LoadTask(const std::string& name_or_path);
-std::vector<std::string> ListTasks(const std::filesystem::path& dir);
 
 /// "goToTarget", "sprint", "positioning".
-std::string_view RoleName(referee::TaskSetRole role);
-referee::TaskSetRole RoleByName(std::string_view name);
+std::string_view RoleName(agent::behavior::TaskSetRole role);
+agent::behavior::TaskSetRole RoleByName(std::string_view name);
 
 /// The candidate's full walk parameters: `values` (one per task key) written into `base`, with
 /// delta copied to the three step_change keys and f_a = 1 - 2 f_g, f_m = 1 - 2 f_s (DESIGN 6.4).
@@ -157,7 +156,7 @@ struct TrialRewards {
 };
 
 /// Scores course measurements under a reward rule (course or modified).
-TrialRewards ScoreCourse(const std::vector<referee::SegmentMeasurement>& segments, RewardRule rule,
+TrialRewards ScoreCourse(const std::vector<protocols::SegmentMeasurement>& segments, RewardRule rule,
                          const RewardWeights& weights);
 
 }  // namespace params

@@ -7,7 +7,6 @@
 
 #include "core/error.h"
 #include "core/hash.h"
-#include "referee/speed_run.h"
 
 namespace referee {
 
@@ -181,7 +180,7 @@ GameResult RunGame(const GameConfig& config, const TeamSetup& left, const TeamSe
       for (int i = 0; i < sim.num_robots(); ++i) {
         const RobotId id{i};
         const RobotReadings& r = world.Readings(id);
-        const bool now = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
+        const bool now = IsFallen(r);
         TeamTelemetry& team = t.teams[SideIndex(world.side(id))];
         if (now && !fallen[static_cast<size_t>(i)]) {
           ++team.falls;

@@ -628,4 +628,12 @@ double TorsoUprightness(const RobotReadings& readings) {
   return readings.torso_pose.linear()(2, 2);
 }
 
+bool IsFallen(double torso_height_m, double uprightness) {
+  return torso_height_m < kFallenTorsoHeightM || uprightness < kFallenUprightness;
+}
+
+bool IsFallen(const RobotReadings& readings) {
+  return IsFallen(readings.torso_pose.translation().z(), TorsoUprightness(readings));
+}
+
 }  // namespace referee

@@ -172,4 +172,14 @@ class World {
 /// Torso up-axis z component (1 = upright) from the readings.
 double TorsoUprightness(const RobotReadings& readings);
 
+/// Fallen as the world decides it for games and protocols alike (DESIGN 6.2): torso centre
+/// below 0.25 m or its up axis' z component below 0.6.
+inline constexpr double kFallenTorsoHeightM = 0.25;
+inline constexpr double kFallenUprightness = 0.6;
+
+/// True when the world calls a torso at this height and uprightness fallen.
+bool IsFallen(double torso_height_m, double uprightness);
+/// The same for a robot's readings.
+bool IsFallen(const RobotReadings& readings);
+
 }  // namespace referee

@@ -1,1 +1,2 @@
-holowalk_library(reports DEPS holowalk::league)
+# Boost.Process (through Boost.Filesystem) runs gnuplot for the figures.
+holowalk_library(reports DEPS holowalk::league Boost::filesystem)

@@ -4,8 +4,11 @@ target_compile_features(holowalk_catch_main PUBLIC cxx_std_20)
 add_custom_target(holowalk_tests)
 
 holowalk_test(core DEPS holowalk::core)
+holowalk_test(exec DEPS holowalk::exec)
 holowalk_test(agent DEPS holowalk::agent)
 holowalk_test(referee DEPS holowalk::referee)
+# The scenario tests write their courses as text, through the course file loader.
+holowalk_test(protocols DEPS holowalk::protocols holowalk::params)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
 holowalk_test(reports DEPS holowalk::reports holowalk::params)
@@ -13,11 +16,11 @@ holowalk_test(app DEPS holowalk::reports)
 
 # Test support programs (not Catch2 tests). fake_worker is a scripted worker process for the
 # worker-pool tests, which find it through HOLOWALK_FAKE_WORKER.
-if(TARGET core_worker_pool_test)
+if(TARGET exec_worker_pool_test)
   add_executable(holowalk_fake_worker support/fake_worker.cpp)
   holowalk_target_defaults(holowalk_fake_worker)
-  add_dependencies(core_worker_pool_test holowalk_fake_worker)
-  target_compile_definitions(core_worker_pool_test PRIVATE
+  add_dependencies(exec_worker_pool_test holowalk_fake_worker)
+  target_compile_definitions(exec_worker_pool_test PRIVATE
     HOLOWALK_FAKE_WORKER="$<TARGET_FILE:holowalk_fake_worker>")
 endif()
 

@@ -1,4 +1,4 @@
-// The Slurm back-end end to end (league/runner.h, core/slurm.h): each test case starts a
+// The Slurm back-end end to end (league/runner.h, exec/slurm.h): each test case starts a
 // single-node Slurm cluster with scripts/slurm-local (installing Slurm when it is missing),
 // plays leagues with the fake game worker and a tiny learning run through it, and checks the
 // result files the array tasks wrote and the stores, against the local back-end. The cluster is
@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/slurm.h"
+#include "exec/slurm.h"
 #include "core/sqlite.h"
 #include "league_test_support.h"
 
@@ -149,7 +149,7 @@ std::string FirstArrayJob(const std::string& log) {
 }
 
 std::string QueueOf(const std::string& array_job) {
-  return core::RunProgram({"squeue", "-h", "-r", "-j", array_job, "-o", "%i %T"}).out;
+  return exec::RunProgram({"squeue", "-h", "-r", "-j", array_job, "-o", "%i %T"}).out;
 }
 
 // PIDs of running array tasks (`holowalk slurm-task MANIFEST`) whose manifest lies in `dir`.
@@ -169,9 +169,9 @@ std::vector<pid_t> TaskRunners(const fs::path& dir) {
 }
 
 // Every result file of a league, by game id: (exit code, record) per attempt.
-std::map<std::int64_t, std::vector<core::SlurmResult>> ResultFiles(const std::string& db) {
-  std::map<std::int64_t, std::vector<core::SlurmResult>> out;
-  for (auto& r : core::ReadSlurmResults(db + ".results", "game-"))
+std::map<std::int64_t, std::vector<exec::SlurmResult>> ResultFiles(const std::string& db) {
+  std::map<std::int64_t, std::vector<exec::SlurmResult>> out;
+  for (auto& r : exec::ReadSlurmResults(db + ".results", "game-"))
     out[static_cast<std::int64_t>(r.tag)].push_back(r);
   return out;
 }
@@ -250,7 +250,7 @@ TEST_CASE("a league on Slurm gives the local tables and collecting it twice or c
     // The submission as Slurm saw it: throttle, partition, extra option, and the time limit
     // from the league's game_deadline_s (3600 s: 60 min, plus one).
     const std::string job = FirstArrayJob(run.err);
-    const std::string shown = core::RunProgram({"scontrol", "-o", "show", "job", job + "_0"}).out;
+    const std::string shown = exec::RunProgram({"scontrol", "-o", "show", "job", job + "_0"}).out;
     INFO(shown);
     CHECK_THAT(shown, Catch::Contains("ArrayTaskThrottle=2"));
     CHECK_THAT(shown, Catch::Contains("Partition=debug"));
@@ -468,7 +468,7 @@ TEST_CASE("a learning run through Slurm ends as the same seed run locally") {
   // The evaluations' records came from the array tasks' result files.
   int files = 0;
   for (int g = 0; g < 2; ++g) {
-    for (const auto& r : core::ReadSlurmResults((dir / "slurm.db.results").string(),
+    for (const auto& r : exec::ReadSlurmResults((dir / "slurm.db.results").string(),
                                                 "gen-" + std::to_string(g) + "-cand-")) {
       ++files;
       CHECK(r.exit_code == 0);
@@ -483,7 +483,7 @@ TEST_CASE("a learning run through Slurm ends as the same seed run locally") {
   const std::string killed = (dir / "killed.db").string();
   const std::string again = common + " --backend slurm --max-running 1 --slurm-lost-grace 1 --db " + killed;
   const pid_t pid = Spawn(dir, again, "HOLOWALK_UNUSED=1");
-  WaitFor([&] { return !core::ReadSlurmResults(killed + ".results", "gen-0-cand-").empty(); }, 60,
+  WaitFor([&] { return !exec::ReadSlurmResults(killed + ".results", "gen-0-cand-").empty(); }, 60,
           "the first evaluation's result file");
   kill(pid, SIGKILL);
   CHECK(WaitStatus(pid) == 128 + SIGKILL);
@@ -496,7 +496,7 @@ TEST_CASE("a learning run through Slurm ends as the same seed run locally") {
   // Every evaluation ran once: one result file per candidate, none submitted twice.
   for (int g = 0; g < 2; ++g) {
     std::map<std::uint64_t, int> per_candidate;
-    for (const auto& r : core::ReadSlurmResults(killed + ".results", "gen-" + std::to_string(g) + "-cand-"))
+    for (const auto& r : exec::ReadSlurmResults(killed + ".results", "gen-" + std::to_string(g) + "-cand-"))
       ++per_candidate[r.tag];
     CHECK(per_candidate.size() == 4);
     for (const auto& [candidate, count] : per_candidate) CHECK(count == 1);

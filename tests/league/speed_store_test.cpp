@@ -52,11 +52,11 @@ const std::vector<std::pair<std::string, double>> kForwardLeft = {{"forward", 0.
 struct FakeRunner {
   std::vector<std::int64_t> played;
   int throw_after = -1;  ///< simulate a kill after this many calls
-  referee::SpeedTrialResult operator()(const league::SpeedTrial& t) {
+  protocols::SpeedTrialResult operator()(const league::SpeedTrial& t) {
     if (throw_after >= 0 && static_cast<int>(played.size()) == throw_after)
       throw std::runtime_error("killed");
     played.push_back(t.id);
-    referee::SpeedTrialResult r;
+    protocols::SpeedTrialResult r;
     r.seed = t.plan.seed;
     r.direction_deg = t.plan.direction_deg;
     r.distance_m = 0.1 * (t.plan.trial_index + 1) + t.plan.direction_deg / 1000.0;
@@ -85,7 +85,7 @@ TEST_CASE("a speed trial's result round-trips exactly, NaN included") {
   const auto dir = league_test::TempDir("speed-roundtrip");
   const std::string path = (dir / "s.db").string();
   std::int64_t trial_id = 0;
-  referee::SpeedTrialResult r;
+  protocols::SpeedTrialResult r;
   r.seed = league::SpeedTrialSeed(7, 1);
   r.direction_deg = 90.0;
   r.distance_m = 0.1 + 0.2;  // not a short decimal

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "params/agent_def.h"
+#include "params/lookup.h"
 #include "tests/support/usage_error.h"
 
 namespace fs = std::filesystem;
@@ -72,7 +73,7 @@ TEST_CASE("shipped agents: Initial and Fast load, learned-set agents name the mi
 
   // The eight agents of DESIGN 5 (and Fast) all have files; the learned ones fail clearly
   // until their sets exist.
-  const auto names = params::ListAgents(params::SourceAgentsDir());
+  const auto names = params::ListTomlStems(params::ShippedDir(params::ParamsKind::kAgent));
   for (const char* n : {"initial", "gototarget", "sprint", "final", "faceforward", "staticrewards",
                         "dynamicrewards", "dynamicavgrewards", "fast"}) {
     CHECK(std::find(names.begin(), names.end(), n) != names.end());
@@ -84,7 +85,7 @@ TEST_CASE("shipped agents: Initial and Fast load, learned-set agents name the mi
   for (const auto& [agent, file] :
        {Expect{"Final", "goToTarget.toml"}, Expect{"DynamicRewards", "dynamicRewards.toml"},
         Expect{"StaticRewards", "staticRewards.toml"}, Expect{"FaceForward", "faceForward.toml"}}) {
-    if (fs::exists(params::SourceSetsDir() / file)) continue;  // learned since
+    if (fs::exists(params::ShippedDir(params::ParamsKind::kSet) / file)) continue;  // learned since
     const std::string message = ErrorOf([&] { params::LoadAgentDefinition(agent); });
     CAPTURE(message);
     CHECK(message.find(file) != std::string::npos);
@@ -146,7 +147,7 @@ TEST_CASE("agent files: unknown keys, bad values and missing roles are usage err
 TEST_CASE("agent files: sets by relative path, the hash follows the file and every set",
           "[params][agent]") {
   TempDir dir;
-  const std::string initial_text = ReadFile(params::SourceSetsDir() / "initial.toml");
+  const std::string initial_text = ReadFile(params::ShippedDir(params::ParamsKind::kSet) / "initial.toml");
   dir.Write("sets/mine.toml", initial_text);
   std::string text = kSingle;
   text.replace(text.find("\"initial\""), 9, "\"../sets/mine.toml\"");

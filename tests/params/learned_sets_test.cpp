@@ -21,13 +21,13 @@
 #include "params/evaluation.h"
 #include "params/parameter_set.h"
 #include "params/task.h"
-#include "referee/speed_run.h"
+#include "protocols/speed_run.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kRepo = fs::path(__FILE__).parent_path().parent_path().parent_path();
+const fs::path kRepo = fs::path(HOLOWALK_SOURCE_DIR);
 constexpr std::string_view kLearnSource = "holowalk learn, store ";
 
 struct LearnedSet {
@@ -143,12 +143,12 @@ DirectionSpeeds MeanSpeed(referee::PhysicsProfileKind profile, const agent::walk
                           double direction_deg, int trials) {
   DirectionSpeeds out;
   for (int t = 0; t < trials; ++t) {
-    referee::SpeedTrialConfig c;
+    protocols::SpeedTrialConfig c;
     c.profile = profile;
     c.seed = 5000 + static_cast<uint64_t>(t);
     c.direction_deg = direction_deg;
     c.walk_s = 10.0;
-    const auto r = referee::RunSpeedTrial(c, walk);
+    const auto r = protocols::RunSpeedTrial(c, walk);
     REQUIRE_FALSE(r.physics_failure);
     out.speed_m_s += r.speed_m_s / trials;
     out.falls += r.fell() ? 1 : 0;
@@ -197,12 +197,12 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
   // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk, session 3).
   for (const auto& learned : LearnedSets()) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
-      referee::SpeedTrialConfig c;
+      protocols::SpeedTrialConfig c;
       c.seed = 77;
       c.direction_deg = direction;
       c.walk_s = 10.0;
       c.hold_heading = true;
-      const auto held = referee::RunSpeedTrial(c, learned.set.walk);
+      const auto held = protocols::RunSpeedTrial(c, learned.set.walk);
       CAPTURE(learned.set.meta.name, direction, held.turned_deg, held.drift_m, held.speed_m_s);
       // Heading corrections can upset a walk learned without them (DynamicRewards forward and
       // FaceForward backward fall in some trials; the issue 5 notes): a fallen trial says

@@ -6,13 +6,14 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "params/lookup.h"
 #include "params/parameter_set.h"
 #include "tests/agent/walk_test_params.h"
 
 namespace {
 
 std::string SetText(const std::string& name) {
-  std::ifstream in(params::SourceSetsDir() / (name + ".toml"));
+  std::ifstream in(params::ShippedDir(params::ParamsKind::kSet) / (name + ".toml"));
   REQUIRE(in);
   std::ostringstream s;
   s << in.rdbuf();
@@ -72,7 +73,7 @@ TEST_CASE("the shipped sets load by name with the released values", "[params]") 
   // The agent tests' copies are the files' values.
   CHECK(initial.walk == walk_test::Initial());
   CHECK(t0.walk == walk_test::PosT0());
-  for (const auto& name : params::ListSets(params::SourceSetsDir())) {
+  for (const auto& name : params::ListTomlStems(params::ShippedDir(params::ParamsKind::kSet))) {
     const auto set = params::LoadParameterSet(name);
     CHECK(set.meta.name == name);
     CHECK_FALSE(set.meta.source.empty());

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "params/evaluation.h"
+#include "params/lookup.h"
 #include "params/parameter_set.h"
 
 namespace {
@@ -16,10 +17,10 @@ namespace {
 const std::string kTinyTask =
     (std::filesystem::path(HOLOWALK_SOURCE_DIR) / "tests/params/data/tiny-task.toml").string();
 
-referee::SegmentMeasurement Active(
+protocols::SegmentMeasurement Active(
     double d_target, double t_total, double t_taken, bool fell,
-    referee::WalkDirection direction = referee::WalkDirection::kNone) {
-  referee::SegmentMeasurement m;
+    protocols::WalkDirection direction = protocols::WalkDirection::kNone) {
+  protocols::SegmentMeasurement m;
   m.d_target_m = d_target;
   m.duration_s = t_total;
   m.t_taken_s = t_taken;
@@ -30,8 +31,8 @@ referee::SegmentMeasurement Active(
   return m;
 }
 
-referee::SegmentMeasurement Stop(double d_moved, bool fell) {
-  referee::SegmentMeasurement m;
+protocols::SegmentMeasurement Stop(double d_moved, bool fell) {
+  protocols::SegmentMeasurement m;
   m.stop = true;
   m.duration_s = 1.5;
   m.t_taken_s = 1.5;
@@ -57,8 +58,8 @@ TEST_CASE("Equations 1 and 2 on hand-computed numbers") {
 }
 
 TEST_CASE("scoring a course: every segment (goToTarget) and the modified task (Section 6)") {
-  using D = referee::WalkDirection;
-  const std::vector<referee::SegmentMeasurement> segments = {
+  using D = protocols::WalkDirection;
+  const std::vector<protocols::SegmentMeasurement> segments = {
       Active(2.0, 7.0, 3.5, false, D::kForward),   // +4
       Active(1.0, 7.0, 7.0, true, D::kBackward),   // 1 - 5 = -4
       Active(0.5, 7.0, 7.0, false, D::kSideways),  // 0.5
@@ -86,7 +87,7 @@ TEST_CASE("scoring a course: every segment (goToTarget) and the modified task (S
 }
 
 TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters") {
-  const auto names = params::ListTasks(params::SourceTasksDir());
+  const auto names = params::ListTomlStems(params::ShippedDir(params::ParamsKind::kTask));
   CHECK(names.size() >= 8);
   for (const auto& name : names) {
     INFO(name);
@@ -97,7 +98,7 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
     // The holonomic Section 6 tasks learn on course v2 (pure-direction weighted walks), the
     // others (FaceForward's turn-toward task included) on course v1.
     const bool holonomic_modified = task.reward == params::RewardRule::kModified &&
-                                    task.policy == referee::TaskPolicy::kHolonomic;
+                                    task.policy == agent::behavior::TaskPolicy::kHolonomic;
     if (task.course) CHECK(task.course->label == (holonomic_modified ? "course v2" : "course v1"));
   }
   // The three holonomic Section 6 tasks differ only in their reward weighting: the same
@@ -137,8 +138,8 @@ TEST_CASE("every shipped task file loads, defaults are the paper's 14 parameters
   CHECK(params::LoadTask("positioning").poses >= 1);
   CHECK(params::LoadTask("dynamicAvgRewards").weighting ==
         params::RewardWeighting::kDynamicAverage);
-  CHECK(params::LoadTask("faceForward").policy == referee::TaskPolicy::kTurnToward);
-  CHECK(params::LoadTask("staticRewards").policy == referee::TaskPolicy::kHolonomic);
+  CHECK(params::LoadTask("faceForward").policy == agent::behavior::TaskPolicy::kTurnToward);
+  CHECK(params::LoadTask("staticRewards").policy == agent::behavior::TaskPolicy::kHolonomic);
   CHECK_THROWS_WITH(params::LoadTask("gotoTargt"),
                     Catch::Contains("goToTarget") || Catch::Contains("gototarget"));
 }

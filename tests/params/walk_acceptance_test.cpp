@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "params/parameter_set.h"
-#include "referee/push_recovery.h"
-#include "referee/speed_run.h"
+#include "protocols/push_recovery.h"
+#include "protocols/speed_run.h"
 
 using referee::PhysicsProfileKind;
 
@@ -40,15 +40,15 @@ const agent::walk::WalkParams& Initial() {
   return set.walk;
 }
 
-referee::SpeedTrialResult Walk(PhysicsProfileKind profile, const Motion& motion, uint64_t seed,
+protocols::SpeedTrialResult Walk(PhysicsProfileKind profile, const Motion& motion, uint64_t seed,
                                double seconds) {
-  referee::SpeedTrialConfig c;
+  protocols::SpeedTrialConfig c;
   c.profile = profile;
   c.seed = seed;
   c.direction_deg = motion.direction_deg;
   c.turn = motion.turn;
   c.walk_s = seconds;
-  return referee::RunSpeedTrial(c, Initial());
+  return protocols::RunSpeedTrial(c, Initial());
 }
 
 // Walks `seeds` trials of 20 s per motion and profile; at most `allowed_falls` trials may fall.
@@ -77,11 +77,11 @@ struct PushCounts {
 PushCounts Push(PhysicsProfileKind profile, double push_direction_deg, int trials) {
   PushCounts n;
   for (int s = 0; s < trials; ++s) {
-    referee::PushTrialConfig c;
+    protocols::PushTrialConfig c;
     c.profile = profile;
     c.seed = 2000 + static_cast<uint64_t>(s);
     c.push_direction_deg = push_direction_deg;
-    const auto r = referee::RunPushTrial(c, Initial());
+    const auto r = protocols::RunPushTrial(c, Initial());
     CAPTURE(referee::ProfileName(profile), push_direction_deg, s, r.error, r.time_to_stand_s, r.getups);
     REQUIRE_FALSE(r.physics_failure);
     n.toppled += r.toppled;

@@ -1,7 +1,7 @@
 #pragma once
-// A Slurm back-end with the worker pool's interface (core/worker_pool.h): the same jobs (a
-// command line plus stdin text), the same failure classes and retries, the same results handed
-// to a callback on the calling thread, which stays the only database writer (DESIGN 2, 7).
+// A Slurm back-end with the worker pool's interface (exec/job.h): the same jobs (a command line
+// plus stdin text), the same failure classes and retries, the same results handed to a callback
+// on the calling thread, which stays the only database writer (DESIGN 2, 7).
 //
 // How it runs a list of jobs:
 //   1. Writes a manifest (JSON: every task's argv, stdin, deadline, key and job hash) and a
@@ -18,8 +18,8 @@
 //      infrastructure failure, like a crash. Failed attempts are resubmitted as a new array.
 //   4. A set stop flag cancels every task in flight (`scancel`) and returns.
 // Resume: jobs whose result file (matching job hash, final outcome) is already in RESULTS are
-// delivered without running again; `known` tasks (ids the caller stored from `on_submitted`)
-// still queued or running are waited for, not resubmitted.
+// delivered without running again; `known` tasks (ids the caller stored from `on_submitted`,
+// both in SlurmPoolConfig) still queued or running are waited for, not resubmitted.
 //
 // Key of a job = key_prefix + tag (e.g. "game-12"); one file per attempt.
 
@@ -31,9 +31,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/worker_pool.h"
+#include "exec/job.h"
 
-namespace core {
+namespace exec {
 
 /// What the user chooses about the cluster (flags and league files).
 struct SlurmSettings {
@@ -42,6 +42,13 @@ struct SlurmSettings {
                                          ///< the job deadline, rounded up to minutes, plus one
   int max_running = 0;                   ///< array throttle (`%N`); 0: no throttle
   std::vector<std::string> sbatch_args;  ///< extra sbatch options, e.g. {"--qos=long"}
+};
+
+/// One submitted attempt of a job.
+struct SlurmTask {
+  std::uint64_t tag = 0;
+  int attempt = 1;
+  std::string job_id;  ///< "ARRAYJOB_INDEX", e.g. "4711_3"
 };
 
 struct SlurmPoolConfig {
@@ -67,28 +74,18 @@ struct SlurmPoolConfig {
   /// treat those of this key prefix as `known` on the next Run: for callers without a store
   /// of their own for them (learning keeps its store's schema as it is).
   bool ledger = false;
+  /// Tasks submitted by an earlier session that may still be queued or running.
+  std::vector<SlurmTask> known;
+  /// Told of every new submission before it can finish (store the ids for a resume).
+  std::function<void(const std::vector<SlurmTask>& tasks)> on_submitted;
 };
 
-/// One submitted attempt of a job.
-struct SlurmTask {
-  std::uint64_t tag = 0;
-  int attempt = 1;
-  std::string job_id;  ///< "ARRAYJOB_INDEX", e.g. "4711_3"
-};
-
-class SlurmPool {
+class SlurmPool : public JobRunner {
  public:
-  using ResultCallback = WorkerPool::ResultCallback;
-  using SubmittedCallback = std::function<void(const std::vector<SlurmTask>& tasks)>;
-
   explicit SlurmPool(SlurmPoolConfig config);
 
-  /// Runs every job on the cluster; see the file comment. `known`: tasks submitted by an
-  /// earlier session that may still be queued or running; `on_submitted` is told of every new
-  /// submission before it can finish (store the ids for a resume).
-  PoolSummary Run(const std::vector<WorkerJob>& jobs, const ResultCallback& on_result,
-                  const std::vector<SlurmTask>& known = {},
-                  const SubmittedCallback& on_submitted = {});
+  /// Runs every job on the cluster; see the file comment.
+  PoolSummary Run(const std::vector<WorkerJob>& jobs, const ResultCallback& on_result) override;
 
   const SlurmPoolConfig& config() const { return config_; }
 
@@ -138,4 +135,4 @@ ProgramOutput RunProgram(const std::vector<std::string>& argv);
 /// `scancel` the given job ids (best effort; returns false if scancel failed).
 bool CancelSlurmJobs(const std::vector<std::string>& job_ids);
 
-}  // namespace core
+}  // namespace exec

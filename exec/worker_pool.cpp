@@ -1,4 +1,4 @@
-#include "core/worker_pool.h"
+#include "exec/worker_pool.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -28,7 +28,7 @@
 
 #include "core/error.h"
 
-namespace core {
+namespace exec {
 namespace {
 
 namespace bp = boost::process;
@@ -84,7 +84,7 @@ struct Pipe {
 Pipe MakePipe() {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) {
-    throw RuntimeError("worker pool: pipe2 failed: {}", std::strerror(errno));
+    throw core::RuntimeError("worker pool: pipe2 failed: {}", std::strerror(errno));
   }
   // If this process runs with stdin/stdout/stderr closed, a pipe could land on 0, 1 or 2 and be
   // overwritten by the child's own dup2 calls; move such ends above 2.
@@ -97,7 +97,7 @@ Pipe MakePipe() {
   if (fds[0] < 0 || fds[1] < 0) {
     if (fds[0] >= 0) ::close(fds[0]);
     if (fds[1] >= 0) ::close(fds[1]);
-    throw RuntimeError("worker pool: fcntl(F_DUPFD_CLOEXEC) failed: {}", std::strerror(errno));
+    throw core::RuntimeError("worker pool: fcntl(F_DUPFD_CLOEXEC) failed: {}", std::strerror(errno));
   }
   return Pipe{UniqueFd(fds[0]), UniqueFd(fds[1])};
 }
@@ -630,4 +630,4 @@ PoolSummary WorkerPool::Run(const std::vector<WorkerJob>& jobs, const ResultCall
   return runner.Run();
 }
 
-}  // namespace core
+}  // namespace exec

@@ -1,28 +1,28 @@
-#include "referee/single_robot.h"
+#include "protocols/single_robot.h"
 
 #include <cmath>
 #include <numbers>
 
 #include "core/random.h"
 
-namespace referee {
+namespace protocols {
 
-SimulationConfig SingleRobotConfig(const FieldModel& field, PhysicsProfileKind profile,
+referee::SimulationConfig SingleRobotConfig(const referee::FieldModel& field, referee::PhysicsProfileKind profile,
                                    uint64_t seed, bool ball_on_field) {
-  SimulationConfig config;
+  referee::SimulationConfig config;
   config.field = field;
   config.profile = profile;
   config.seed = seed;
-  config.protocol = SimulationProtocol::kSingleRobot;  // ground truth to the agent
+  config.protocol = referee::SimulationProtocol::kSingleRobot;  // ground truth to the agent
   config.ball_on_field = ball_on_field;
   config.initial_status.play_mode = agent::PlayMode::kPlayOn;
   return config;
 }
 
-RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
+referee::RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
                              double jitter_heading_deg) {
   core::Rng jitter(core::DeriveSeed(seed, stream));
-  RobotPose pose;
+  referee::RobotPose pose;
   pose.torso_position_m.x() = jitter.Uniform(-jitter_position_m, jitter_position_m);
   pose.torso_position_m.y() = jitter.Uniform(-jitter_position_m, jitter_position_m);
   pose.heading_rad =
@@ -30,15 +30,15 @@ RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitt
   return pose;
 }
 
-double Heading(const RobotReadings& readings) {
+double Heading(const referee::RobotReadings& readings) {
   const Eigen::Vector3d forward = readings.torso_pose.linear() * Eigen::Vector3d::UnitY();
   return std::atan2(forward.y(), forward.x());
 }
 
-void ParkBall(World& world, const FieldModel& field) {
+void ParkBall(referee::World& world, const referee::FieldModel& field) {
   world.SetBall(Eigen::Vector3d(-field.half_length_m() - 4.0, field.half_width_m() + 4.0,
                                 field.ball_radius_m),
                 Eigen::Vector3d::Zero());
 }
 
-}  // namespace referee
+}  // namespace protocols

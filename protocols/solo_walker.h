@@ -9,15 +9,15 @@
 #include "referee/simulation.h"
 #include "referee/world.h"
 
-namespace referee {
+namespace protocols {
 
 struct SoloWalker {
-  RobotId robot;
+  referee::RobotId robot;
   agent::Walker* walker = nullptr;  ///< owned by the simulation
 };
 
 /// Adds a robot controlled by a Walker running `walk` to `sim` at `pose`, and parks the ball.
-SoloWalker AddSoloWalker(Simulation& sim, const FieldModel& field,
-                         const agent::walk::WalkParams& walk, const RobotPose& pose);
+SoloWalker AddSoloWalker(referee::Simulation& sim, const referee::FieldModel& field,
+                         const agent::walk::WalkParams& walk, const referee::RobotPose& pose);
 
-}  // namespace referee
+}  // namespace protocols

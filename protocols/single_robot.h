@@ -10,22 +10,22 @@
 #include "referee/physics_profile.h"
 #include "referee/simulation.h"
 
-namespace referee {
+namespace protocols {
 
 /// A single-robot protocol's simulation: ground truth to the agent, PlayOn, the ball on the
 /// field or not.
-SimulationConfig SingleRobotConfig(const FieldModel& field, PhysicsProfileKind profile,
+referee::SimulationConfig SingleRobotConfig(const referee::FieldModel& field, referee::PhysicsProfileKind profile,
                                    uint64_t seed, bool ball_on_field);
 
 /// The field centre facing +x, jittered uniformly by +-position_m in x and y and +-heading_deg,
 /// from the stream `stream` of `seed`.
-RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
+referee::RobotPose JitteredCentrePose(uint64_t seed, std::string_view stream, double jitter_position_m,
                              double jitter_heading_deg);
 
 /// The direction the robot faces (field frame, rad, 0 = +x): its torso's local +y axis.
-double Heading(const RobotReadings& readings);
+double Heading(const referee::RobotReadings& readings);
 
 /// Parks the ball far outside play, at rest (protocols with no ball on the field).
-void ParkBall(World& world, const FieldModel& field);
+void ParkBall(referee::World& world, const referee::FieldModel& field);
 
-}  // namespace referee
+}  // namespace protocols

@@ -6,10 +6,10 @@
 // keeps its walk command throughout, so a robot that stands again walks on. Raw measurements
 // only; rates live with the callers.
 //
-//   referee::PushTrialConfig c;
+//   protocols::PushTrialConfig c;
 //   c.seed = 7;
 //   c.push_direction_deg = 180;   // push toward the robot's back: it falls onto its back
-//   const auto r = referee::RunPushTrial(c, walk_params);
+//   const auto r = protocols::RunPushTrial(c, walk_params);
 //   if (r.toppled && r.stood_again) ... r.time_to_stand_s ...
 
 #include <cstdint>
@@ -19,7 +19,7 @@
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
 
-namespace referee {
+namespace protocols {
 
 /// Standing again, as the protocol defines it.
 inline constexpr double kStandingTorsoHeightM = 0.3;
@@ -27,8 +27,8 @@ inline constexpr double kStandingUprightness = 0.8;
 inline constexpr double kStandingHoldS = 1.0;
 
 struct PushTrialConfig {
-  FieldModel field = Field2011();
-  PhysicsProfileKind profile = PhysicsProfileKind::kFast;
+  referee::FieldModel field = referee::Field2011();
+  referee::PhysicsProfileKind profile = referee::PhysicsProfileKind::kFast;
   uint64_t seed = 0;                  ///< start jitter, push timing and force from streams of it
   double walk_direction_deg = 0.0;    ///< walk direction relative to the heading (0 forward)
   double push_direction_deg = 0.0;    ///< push relative to the heading: 0 forward (falls on its
@@ -60,4 +60,4 @@ struct PushTrialResult {
 /// Runs one trial with the walker's default configuration on this walk set.
 PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::WalkParams& walk);
 
-}  // namespace referee
+}  // namespace protocols

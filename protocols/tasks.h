@@ -1,9 +1,9 @@
 #pragma once
 // The sprint and driveBallToGoal2 single-robot scenarios (DESIGN 6.3, paper 5.2-5.3). Raw
 // measurements only; params/task.h turns them into fitness. The goToTarget course scenario is
-// in referee/course.h.
+// in protocols/course.h.
 //
-// sprint: the speed protocol's forward trial (referee/speed_run.h): beam to the centre with the
+// sprint: the speed protocol's forward trial (protocols/speed_run.h): beam to the centre with the
 // jitter, stand 1 s, walk forward at full speed for 10 s from a stop; the measurement is the
 // torso's displacement along the starting heading.
 //
@@ -19,15 +19,15 @@
 #include <cstdint>
 #include <string>
 
-#include "referee/course.h"
+#include "protocols/course.h"
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
 
-namespace referee {
+namespace protocols {
 
 struct SprintConfig {
-  FieldModel field = Field2011();
-  PhysicsProfileKind profile = PhysicsProfileKind::kFast;
+  referee::FieldModel field = referee::Field2011();
+  referee::PhysicsProfileKind profile = referee::PhysicsProfileKind::kFast;
   uint64_t seed = 0;
   double stand_s = 1.0;
   double walk_s = 10.0;  ///< paper 5.2: ten seconds from a complete stop
@@ -47,10 +47,10 @@ struct SprintResult {
 SprintResult RunSprint(const SprintConfig& config, const agent::walk::WalkParams& walk);
 
 struct DriveBallConfig {
-  FieldModel field = Field2011();
-  PhysicsProfileKind profile = PhysicsProfileKind::kFast;
+  referee::FieldModel field = referee::Field2011();
+  referee::PhysicsProfileKind profile = referee::PhysicsProfileKind::kFast;
   uint64_t seed = 0;  ///< the pose's seed: start pose and every stream of the run
-  TaskPolicy policy = TaskPolicy::kTurnToward;
+  agent::behavior::TaskPolicy policy = agent::behavior::TaskPolicy::kTurnToward;
   double seconds = 15.0;        ///< paper 5.3
   double min_distance_m = 0.5;  ///< robot-ball start distance range (DESIGN 6.3)
   double max_distance_m = 2.0;
@@ -72,13 +72,13 @@ struct DriveBallResult {
 Eigen::Vector3d DriveBallStartPose(const DriveBallConfig& config);
 
 /// One driveBallToGoal2 run from the pose `config.seed` draws.
-DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& sets);
+DriveBallResult RunDriveBall(const DriveBallConfig& config, const agent::behavior::TaskWalkSets& sets);
 
 /// NOTE for the lead: a deliberately simple dribbling behaviour for the positioning task (to be
 /// merged with agent/behavior/dribble.*): get behind the ball on the ball-goal line (going
 /// round it on the near side when in front of it, facing the ball within 1 m), then walk
 /// through it toward the goal at full speed, facing the goal.
-TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen::Vector2d& ball_m,
+agent::behavior::TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen::Vector2d& ball_m,
                      const Eigen::Vector2d& goal_m);
 
-}  // namespace referee
+}  // namespace protocols

@@ -1,4 +1,4 @@
-#include "core/worker_pool.h"
+#include "exec/worker_pool.h"
 
 #include <errno.h>
 #include <fmt/format.h>
@@ -26,9 +26,9 @@ const std::string kWorker = HOLOWALK_FAKE_WORKER;
 
 using test_support::TempDir;
 
-core::WorkerJob Job(std::vector<std::string> args, std::string stdin_text = "",
+exec::WorkerJob Job(std::vector<std::string> args, std::string stdin_text = "",
                     double deadline_s = 0.0) {
-  core::WorkerJob job;
+  exec::WorkerJob job;
   job.argv.push_back(kWorker);
   for (std::string& a : args) job.argv.push_back(std::move(a));
   job.stdin_text = std::move(stdin_text);
@@ -36,21 +36,21 @@ core::WorkerJob Job(std::vector<std::string> args, std::string stdin_text = "",
   return job;
 }
 
-core::WorkerPoolConfig TestConfig(int jobs, int max_attempts) {
-  core::WorkerPoolConfig config;
+exec::WorkerPoolConfig TestConfig(int jobs, int max_attempts) {
+  exec::WorkerPoolConfig config;
   config.jobs = jobs;
   config.max_attempts = max_attempts;
   config.default_deadline_s = 20.0;  // generous: only deadline tests rely on a deadline
   return config;
 }
 
-std::vector<core::JobResult> RunAll(const core::WorkerPoolConfig& config,
-                                    const std::vector<core::WorkerJob>& jobs,
-                                    core::PoolSummary* summary = nullptr) {
-  std::vector<core::JobResult> results;
-  core::WorkerPool pool(config);
-  const core::PoolSummary s =
-      pool.Run(jobs, [&](const core::JobResult& r) { results.push_back(r); });
+std::vector<exec::JobResult> RunAll(const exec::WorkerPoolConfig& config,
+                                    const std::vector<exec::WorkerJob>& jobs,
+                                    exec::PoolSummary* summary = nullptr) {
+  std::vector<exec::JobResult> results;
+  exec::WorkerPool pool(config);
+  const exec::PoolSummary s =
+      pool.Run(jobs, [&](const exec::JobResult& r) { results.push_back(r); });
   if (summary) *summary = s;
   return results;
 }
@@ -90,7 +90,7 @@ TEST_CASE("stdout is captured byte for byte and stdin is delivered whole", "[poo
   input += "\nlast line without newline";
   const auto results = RunAll(TestConfig(1, 1), {Job({"echo"}, input)});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].exit_code == 0);
   CHECK(results[0].attempts == 1);
   CHECK(results[0].record.size() == input.size());
@@ -99,17 +99,17 @@ TEST_CASE("stdout is captured byte for byte and stdin is delivered whole", "[poo
 }
 
 TEST_CASE("only the tail of stderr is kept", "[pool]") {
-  core::WorkerPoolConfig config = TestConfig(1, 1);
+  exec::WorkerPoolConfig config = TestConfig(1, 1);
   config.stderr_tail_bytes = 100;
   const auto results = RunAll(config, {Job({"stderr", "300000"})});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].stderr_tail.size() == 100);
   CHECK(results[0].stderr_tail.substr(97) == "END");
 }
 
 TEST_CASE("the pool runs exactly N jobs at once", "[pool]") {
-  std::vector<core::WorkerJob> jobs;
+  std::vector<exec::WorkerJob> jobs;
   for (int i = 0; i < 6; ++i) {
     jobs.push_back(Job({"interval", "0.3"}));
     jobs.back().tag = 100 + i;
@@ -119,7 +119,7 @@ TEST_CASE("the pool runs exactly N jobs at once", "[pool]") {
   std::vector<std::pair<long long, long long>> spans;
   std::vector<std::uint64_t> tags;
   for (const auto& r : results) {
-    REQUIRE(r.status == core::JobStatus::kOk);
+    REQUIRE(r.status == exec::JobStatus::kOk);
     std::istringstream line(r.record);
     long long start = 0;
     long long end = 0;
@@ -150,8 +150,8 @@ TEST_CASE("results arrive in completion order", "[pool]") {
 TEST_CASE("a crashing worker is retried, then reported as failed", "[pool]") {
   const auto results = RunAll(TestConfig(2, 3), {Job({"crash"})});
   REQUIRE(results.size() == 1);
-  const core::JobResult& r = results[0];
-  CHECK(r.status == core::JobStatus::kFailed);
+  const exec::JobResult& r = results[0];
+  CHECK(r.status == exec::JobStatus::kFailed);
   CHECK(r.attempts == 3);
   CHECK(r.term_signal == SIGSEGV);
   CHECK(r.exit_code == -1);
@@ -164,7 +164,7 @@ TEST_CASE("a worker that crashes once succeeds on its retry", "[pool]") {
   TempDir dir("pool");
   const auto results = RunAll(TestConfig(1, 3), {Job({"crash-times", "1", dir.File("count")})});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].attempts == 2);
   CHECK(results[0].record == "ok after 1 crashes\n");
   CHECK(results[0].failures.size() == 1);
@@ -178,8 +178,8 @@ TEST_CASE("a hanging worker is killed at its deadline with its whole process gro
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   REQUIRE(results.size() == 1);
-  const core::JobResult& r = results[0];
-  CHECK(r.status == core::JobStatus::kFailed);
+  const exec::JobResult& r = results[0];
+  CHECK(r.status == exec::JobStatus::kFailed);
   CHECK(r.timed_out);
   CHECK(r.term_signal == SIGKILL);
   CHECK(r.wall_s >= 0.5);
@@ -198,7 +198,7 @@ TEST_CASE("a grandchild left behind by a finished worker does not outlive the jo
   const std::string pid_file = dir.File("pids");
   const auto results = RunAll(TestConfig(1, 1), {Job({"leave", pid_file})});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].record == "left a grandchild behind\n");
   const auto [leader, grandchild] = ReadPids(pid_file);
   REQUIRE(grandchild > 0);
@@ -206,29 +206,29 @@ TEST_CASE("a grandchild left behind by a finished worker does not outlive the jo
 }
 
 TEST_CASE("a physics failure is final and not retried", "[pool]") {
-  core::WorkerPoolConfig config = TestConfig(2, 3);
+  exec::WorkerPoolConfig config = TestConfig(2, 3);
   config.is_physics_record = [](std::string_view record) {
     return record.find("\"status\":\"aborted\"") != std::string_view::npos;
   };
   const auto results = RunAll(
-      config, {Job({"exit", std::to_string(core::kWorkerExitPhysics), "ball position NaN"}),
+      config, {Job({"exit", std::to_string(exec::kWorkerExitPhysics), "ball position NaN"}),
                Job({"print", "{\"status\":\"aborted\"}"}), Job({"print", "{\"status\":\"ok\"}"})});
   REQUIRE(results.size() == 3);
   for (const auto& r : results) {
     CHECK(r.attempts == 1);
-    CHECK(r.status == (r.index == 2 ? core::JobStatus::kOk : core::JobStatus::kPhysicsFailure));
+    CHECK(r.status == (r.index == 2 ? exec::JobStatus::kOk : exec::JobStatus::kPhysicsFailure));
     if (r.index == 0) CHECK(r.record == "ball position NaN");
   }
 }
 
 TEST_CASE("exit statuses decide between retry and final failure", "[pool]") {
-  core::PoolSummary summary;
+  exec::PoolSummary summary;
   const auto results =
       RunAll(TestConfig(3, 2),
              {Job({"exit", "1"}), Job({"exit", "2", "usage"}), Job({"exit", "0"})}, &summary);
   REQUIRE(results.size() == 3);
   for (const auto& r : results) {
-    CHECK(r.status == core::JobStatus::kFailed);
+    CHECK(r.status == exec::JobStatus::kFailed);
     if (r.index == 0) {  // a listed infrastructure status: retried
       CHECK(r.attempts == 2);
       CHECK(r.exit_code == 1);
@@ -245,11 +245,11 @@ TEST_CASE("exit statuses decide between retry and final failure", "[pool]") {
 }
 
 TEST_CASE("a program that cannot start is reported, not thrown", "[pool]") {
-  core::WorkerJob job;
+  exec::WorkerJob job;
   job.argv = {"/nonexistent/holowalk-worker", "game"};
   const auto results = RunAll(TestConfig(1, 2), {job});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kFailed);
+  CHECK(results[0].status == exec::JobStatus::kFailed);
   CHECK(results[0].attempts == 2);
   CHECK_THAT(results[0].failures.back(), Catch::Contains("could not start"));
 }
@@ -257,14 +257,14 @@ TEST_CASE("a program that cannot start is reported, not thrown", "[pool]") {
 TEST_CASE("the stop flag cancels running jobs and starts no new ones", "[pool]") {
   TempDir dir("pool");
   std::atomic<bool> stop{false};
-  core::WorkerPoolConfig config = TestConfig(2, 3);
+  exec::WorkerPoolConfig config = TestConfig(2, 3);
   config.stop = &stop;
-  std::vector<core::WorkerJob> jobs = {Job({"print", "first"}), Job({"hang", dir.File("pids")}),
+  std::vector<exec::WorkerJob> jobs = {Job({"print", "first"}), Job({"hang", dir.File("pids")}),
                                        Job({"sleep", "30"}), Job({"sleep", "30"})};
-  std::vector<core::JobResult> results;
-  core::WorkerPool pool(config);
+  std::vector<exec::JobResult> results;
+  exec::WorkerPool pool(config);
   const auto start = std::chrono::steady_clock::now();
-  const core::PoolSummary summary = pool.Run(jobs, [&](const core::JobResult& r) {
+  const exec::PoolSummary summary = pool.Run(jobs, [&](const exec::JobResult& r) {
     results.push_back(r);
     // The caller's SIGINT handler would set the flag; here the first result does.
     stop = true;
@@ -277,7 +277,7 @@ TEST_CASE("the stop flag cancels running jobs and starts no new ones", "[pool]")
   CHECK(summary.cancelled == 1);    // the hanging job, which was running
   CHECK(summary.not_started == 2);  // the sleepers never started
   REQUIRE(results.size() == 2);
-  CHECK(results[1].status == core::JobStatus::kCancelled);
+  CHECK(results[1].status == exec::JobStatus::kCancelled);
   CHECK(results[1].attempts == 1);
   // Wait for the pid file only if the hanging worker got that far before the kill.
   if (std::filesystem::exists(dir.File("pids"))) {
@@ -290,10 +290,10 @@ TEST_CASE("the stop flag cancels running jobs and starts no new ones", "[pool]")
 TEST_CASE("workers are killed when the result callback throws", "[pool]") {
   TempDir dir("pool");
   const std::string pid_file = dir.File("pids");
-  std::vector<core::WorkerJob> jobs = {Job({"hang", pid_file}), Job({"sleep", "0.3"})};
-  core::WorkerPool pool(TestConfig(2, 1));
+  std::vector<exec::WorkerJob> jobs = {Job({"hang", pid_file}), Job({"sleep", "0.3"})};
+  exec::WorkerPool pool(TestConfig(2, 1));
   CHECK_THROWS_WITH(
-      pool.Run(jobs, [](const core::JobResult&) { throw std::runtime_error("database is full"); }),
+      pool.Run(jobs, [](const exec::JobResult&) { throw std::runtime_error("database is full"); }),
       "database is full");
   // The sleeper finished after 0.3 s, long after the hanging worker wrote its pid file.
   const auto [leader, grandchild] = ReadPids(pid_file);
@@ -309,7 +309,7 @@ TEST_CASE("a worker reaped behind the pool's back fails instead of hanging the p
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   ::sigaction(SIGCHLD, &ignore, &previous);
-  std::vector<core::JobResult> results;
+  std::vector<exec::JobResult> results;
   try {
     results = RunAll(TestConfig(1, 2), {Job({"print", "record"})});
   } catch (...) {
@@ -318,7 +318,7 @@ TEST_CASE("a worker reaped behind the pool's back fails instead of hanging the p
   }
   ::sigaction(SIGCHLD, &previous, nullptr);
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kFailed);
+  CHECK(results[0].status == exec::JobStatus::kFailed);
   CHECK(results[0].attempts == 2);
   CHECK_THAT(results[0].failures.back(), Catch::Contains("reaped elsewhere"));
 }
@@ -328,7 +328,7 @@ TEST_CASE("the pool works when this process runs with stdin closed", "[pool]") {
   const int saved_stdin = ::dup(STDIN_FILENO);
   REQUIRE(saved_stdin >= 0);
   ::close(STDIN_FILENO);
-  std::vector<core::JobResult> results;
+  std::vector<exec::JobResult> results;
   try {
     results = RunAll(TestConfig(1, 1), {Job({"echo"}, "record through a closed stdin\n")});
   } catch (...) {
@@ -339,25 +339,25 @@ TEST_CASE("the pool works when this process runs with stdin closed", "[pool]") {
   ::dup2(saved_stdin, STDIN_FILENO);
   ::close(saved_stdin);
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].record == "record through a closed stdin\n");
 }
 
 TEST_CASE("a record the caller rejects is retried like any infrastructure failure", "[pool]") {
   TempDir dir("pool");
-  core::WorkerPoolConfig config = TestConfig(1, 3);
+  exec::WorkerPoolConfig config = TestConfig(1, 3);
   // The first run of this worker crashes and the second prints "ok after 1 crashes"; reject
   // that record, so the third attempt ("ok after 2 crashes") is the one accepted.
-  config.record_problem = [](const core::WorkerJob& job, std::string_view record) {
+  config.record_problem = [](const exec::WorkerJob& job, std::string_view record) {
     CHECK(job.tag == 7);
     return record.find("after 1") != std::string_view::npos ? std::string("stale record")
                                                             : std::string();
   };
-  core::WorkerJob job = Job({"crash-times", "1", dir.File("count")});
+  exec::WorkerJob job = Job({"crash-times", "1", dir.File("count")});
   job.tag = 7;
   const auto results = RunAll(config, {job});
   REQUIRE(results.size() == 1);
-  CHECK(results[0].status == core::JobStatus::kOk);
+  CHECK(results[0].status == exec::JobStatus::kOk);
   CHECK(results[0].attempts == 3);
   CHECK(results[0].record == "ok after 2 crashes\n");
   REQUIRE(results[0].failures.size() == 2);

@@ -1,4 +1,4 @@
-#include "core/slurm.h"
+#include "exec/slurm.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -26,7 +26,7 @@
 #include "core/hash.h"
 #include "core/text.h"
 
-namespace core {
+namespace exec {
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,10 +58,10 @@ void WriteAtomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeError("cannot write `{}`", tmp.string());
+    if (!out) throw core::RuntimeError("cannot write `{}`", tmp.string());
     out << text;
     out.flush();
-    if (!out) throw RuntimeError("cannot write `{}`", tmp.string());
+    if (!out) throw core::RuntimeError("cannot write `{}`", tmp.string());
   }
   fs::rename(tmp, path);
 }
@@ -106,7 +106,7 @@ std::string TaskState(const std::string& job_id) {
         (word.starts_with("Reason=") && word != "Reason=None"))
       parts.push_back(word);
   }
-  return Join(parts, " ");
+  return core::Join(parts, " ");
 }
 
 // Task ids still pending or running among the array jobs (squeue -r lists each task).
@@ -114,7 +114,7 @@ std::optional<std::set<std::string>> AliveTasks(const std::set<std::string>& arr
   std::set<std::string> alive;
   if (array_jobs.empty()) return alive;
   std::vector<std::string> ids(array_jobs.begin(), array_jobs.end());
-  const ProgramOutput o = RunProgram({"squeue", "-h", "-r", "-j", Join(ids, ","), "-o", "%i|%T"});
+  const ProgramOutput o = RunProgram({"squeue", "-h", "-r", "-j", core::Join(ids, ","), "-o", "%i|%T"});
   if (o.status != 0) {
     // Every job already purged from the controller: squeue refuses the list.
     if (o.err.find("Invalid job id") != std::string::npos) return alive;
@@ -139,7 +139,7 @@ Counts QueueCounts(const std::set<std::string>& array_jobs) {
   Counts c;
   if (array_jobs.empty()) return c;
   std::vector<std::string> ids(array_jobs.begin(), array_jobs.end());
-  const ProgramOutput o = RunProgram({"squeue", "-h", "-r", "-j", Join(ids, ","), "-o", "%T"});
+  const ProgramOutput o = RunProgram({"squeue", "-h", "-r", "-j", core::Join(ids, ","), "-o", "%T"});
   std::istringstream lines(o.out);
   std::string line;
   while (std::getline(lines, line)) {
@@ -222,7 +222,7 @@ bool CancelSlurmJobs(const std::vector<std::string>& job_ids) {
 }
 
 std::string SlurmJobHash(const WorkerJob& job) {
-  Hasher h;
+  core::Hasher h;
   for (const auto& a : job.argv) {
     h.Add(a);
     h.Add(std::string_view("\0", 1));
@@ -237,10 +237,10 @@ SlurmResult ReadSlurmResult(const std::string& path) {
   try {
     j = json::parse(ReadWhole(path));
   } catch (const json::exception& e) {
-    throw RuntimeError("`{}` is not a Slurm result file (not JSON: {})", path, e.what());
+    throw core::RuntimeError("`{}` is not a Slurm result file (not JSON: {})", path, e.what());
   }
   if (!j.is_object() || j.value("format", "") != kResultFormat)
-    throw RuntimeError("`{}` is not a Slurm result file (format is not \"{}\")", path, kResultFormat);
+    throw core::RuntimeError("`{}` is not a Slurm result file (format is not \"{}\")", path, kResultFormat);
   SlurmResult r;
   try {
     r.path = path;
@@ -257,7 +257,7 @@ SlurmResult ReadSlurmResult(const std::string& path) {
     r.record = j.at("record").get<std::string>();
     r.stderr_tail = j.at("stderr_tail").get<std::string>();
   } catch (const json::exception& e) {
-    throw RuntimeError("`{}`: a field of the Slurm result is missing or mistyped: {}", path, e.what());
+    throw core::RuntimeError("`{}`: a field of the Slurm result is missing or mistyped: {}", path, e.what());
   }
   return r;
 }
@@ -279,7 +279,7 @@ std::vector<SlurmResult> ReadSlurmResults(const std::string& dir, const std::str
   for (const auto& p : paths) {
     try {
       out.push_back(ReadSlurmResult(p.string()));
-    } catch (const Error& e) {
+    } catch (const core::Error& e) {
       if (bad) bad->push_back(e.what());
     }
   }
@@ -292,20 +292,20 @@ std::vector<SlurmResult> ReadSlurmResults(const std::string& dir, const std::str
 int RunSlurmTask(const std::string& manifest_path, int index) {
   if (index < 0) {
     const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
-    if (!id) throw UsageError("slurm-task: no task index given and SLURM_ARRAY_TASK_ID is not set");
+    if (!id) throw core::UsageError("slurm-task: no task index given and SLURM_ARRAY_TASK_ID is not set");
     index = std::atoi(id);
   }
   json manifest;
   try {
     manifest = json::parse(ReadWhole(manifest_path));
   } catch (const json::exception& e) {
-    throw RuntimeError("slurm-task: manifest `{}` is not JSON: {}", manifest_path, e.what());
+    throw core::RuntimeError("slurm-task: manifest `{}` is not JSON: {}", manifest_path, e.what());
   }
   if (manifest.value("format", "") != kManifestFormat)
-    throw RuntimeError("slurm-task: `{}` is not a manifest of format \"{}\"", manifest_path, kManifestFormat);
+    throw core::RuntimeError("slurm-task: `{}` is not a manifest of format \"{}\"", manifest_path, kManifestFormat);
   const json& tasks = manifest.at("tasks");
   if (index >= static_cast<int>(tasks.size()))
-    throw UsageError("slurm-task: task {} of `{}`, which has {} tasks", index, manifest_path, tasks.size());
+    throw core::UsageError("slurm-task: task {} of `{}`, which has {} tasks", index, manifest_path, tasks.size());
   const json& task = tasks.at(static_cast<std::size_t>(index));
   const fs::path dir = manifest.at("results_dir").get<std::string>();
   const std::vector<std::string> argv = task.at("argv").get<std::vector<std::string>>();
@@ -392,11 +392,11 @@ int RunSlurmTask(const std::string& manifest_path, int index) {
 // The submitting side.
 
 SlurmPool::SlurmPool(SlurmPoolConfig config) : config_(std::move(config)) {
-  if (config_.results_dir.empty()) throw UsageError("the Slurm back-end needs a results directory");
-  if (config_.task_runner.empty()) throw UsageError("the Slurm back-end needs a task runner executable");
+  if (config_.results_dir.empty()) throw core::UsageError("the Slurm back-end needs a results directory");
+  if (config_.task_runner.empty()) throw core::UsageError("the Slurm back-end needs a task runner executable");
   config_.max_attempts = std::max(1, config_.max_attempts);
   if (config_.slurm.max_running < 0)
-    throw UsageError("--max-running {} is not accepted; 0 (no limit) or more", config_.slurm.max_running);
+    throw core::UsageError("--max-running {} is not accepted; 0 (no limit) or more", config_.slurm.max_running);
 }
 
 namespace {
@@ -412,8 +412,8 @@ struct InFlight {
 class SlurmRun {
  public:
   SlurmRun(const SlurmPoolConfig& config, const std::vector<WorkerJob>& jobs,
-           const SlurmPool::ResultCallback& on_result, const SlurmPool::SubmittedCallback& on_submitted)
-      : config_(config), jobs_(jobs), on_result_(on_result), on_submitted_(on_submitted),
+           const SlurmPool::ResultCallback& on_result)
+      : config_(config), jobs_(jobs), on_result_(on_result), on_submitted_(config.on_submitted),
         attempts_(jobs.size(), 0), failures_(jobs.size()) {
     for (std::size_t i = 0; i < jobs_.size(); ++i) {
       by_tag_[jobs_[i].tag] = i;
@@ -546,7 +546,7 @@ class SlurmRun {
         const Counts c = QueueCounts(active);
         config_.status(fmt::format("slurm: {} running, {} pending, {} in flight (jobs {})", c.running,
                                    c.pending, in_flight_.size(),
-                                   Join(std::vector<std::string>(active.begin(), active.end()), ",")));
+                                   core::Join(std::vector<std::string>(active.begin(), active.end()), ",")));
       }
       if (!in_flight_.empty() || !to_submit_.empty())
         std::this_thread::sleep_for(std::chrono::duration<double>(config_.poll_interval_s));
@@ -608,13 +608,13 @@ class SlurmRun {
     argv.push_back(script_path.string());
     const ProgramOutput o = RunProgram(argv);
     if (o.status != 0) {
-      throw RuntimeError("sbatch failed (exit status {}): {}; the command was: {}", o.status,
-                         Trim(o.err + o.out), Join(argv, " "));
+      throw core::RuntimeError("sbatch failed (exit status {}): {}; the command was: {}", o.status,
+                         Trim(o.err + o.out), core::Join(argv, " "));
     }
     std::string array_job = Trim(o.out);
     if (const auto semi = array_job.find(';'); semi != std::string::npos) array_job.resize(semi);
     if (array_job.empty() || !std::all_of(array_job.begin(), array_job.end(), ::isdigit))
-      throw RuntimeError("sbatch printed `{}`, not a job id; the command was: {}", Trim(o.out), Join(argv, " "));
+      throw core::RuntimeError("sbatch printed `{}`, not a job id; the command was: {}", Trim(o.out), core::Join(argv, " "));
     array_jobs_.insert(array_job);
     std::vector<SlurmTask> submitted;
     for (std::size_t k = 0; k < batch.size(); ++k) {
@@ -638,7 +638,7 @@ class SlurmRun {
         SlurmResult r;
         try {
           r = ReadSlurmResult(f.path);
-        } catch (const Error& e) {
+        } catch (const core::Error& e) {
           Fail(f.index, f.attempt, JobResult{}, fmt::format("unreadable result file: {}", e.what()));
           continue;
         }
@@ -702,7 +702,7 @@ class SlurmRun {
     bool retry = false;
   };
 
-  // The local pool's rules (core/worker_pool.h), applied to a result file.
+  // The local pool's rules (exec/worker_pool.h), applied to a result file.
   Classified Outcome(std::size_t index, const SlurmResult& r) const {
     Classified c;
     if (!r.launch_error.empty()) {
@@ -802,7 +802,7 @@ class SlurmRun {
   const SlurmPoolConfig& config_;
   const std::vector<WorkerJob>& jobs_;
   const SlurmPool::ResultCallback& on_result_;
-  const SlurmPool::SubmittedCallback& on_submitted_;
+  const std::function<void(const std::vector<SlurmTask>&)>& on_submitted_;
   std::map<std::uint64_t, std::size_t> by_tag_;
   std::vector<std::string> hashes_;
   std::vector<int> attempts_;
@@ -816,9 +816,8 @@ class SlurmRun {
 
 }  // namespace
 
-PoolSummary SlurmPool::Run(const std::vector<WorkerJob>& jobs, const ResultCallback& on_result,
-                           const std::vector<SlurmTask>& known, const SubmittedCallback& on_submitted) {
-  return SlurmRun(config_, jobs, on_result, on_submitted).Run(known);
+PoolSummary SlurmPool::Run(const std::vector<WorkerJob>& jobs, const ResultCallback& on_result) {
+  return SlurmRun(config_, jobs, on_result).Run(config_.known);
 }
 
-}  // namespace core
+}  // namespace exec

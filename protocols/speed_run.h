@@ -14,16 +14,11 @@
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
 
-namespace referee {
-
-/// Fallen as the protocols define it (DESIGN 6.2): torso centre below 0.25 m or its up axis'
-/// z component below 0.6.
-inline constexpr double kFallenTorsoHeightM = 0.25;
-inline constexpr double kFallenUprightness = 0.6;
+namespace protocols {
 
 struct SpeedTrialConfig {
-  FieldModel field = Field2011();
-  PhysicsProfileKind profile = PhysicsProfileKind::kFast;
+  referee::FieldModel field = referee::Field2011();
+  referee::PhysicsProfileKind profile = referee::PhysicsProfileKind::kFast;
   uint64_t seed = 0;               ///< this trial's seed (jitter and every other stream)
   double direction_deg = 0.0;      ///< 0 forward, 90 left, 180 backward, -90 right
   bool turn = false;               ///< turn in place (counter-clockwise) instead of walking
@@ -57,7 +52,5 @@ struct SpeedTrialResult {
 /// Runs one trial of a single-set walk.
 SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config, const agent::walk::WalkParams& walk);
 
-/// True when the world would call this torso fallen.
-bool IsFallen(double torso_height_m, double uprightness);
 
-}  // namespace referee
+}  // namespace protocols

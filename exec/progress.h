@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string>
 
-namespace core {
+namespace exec {
 
 struct ProgressConfig {
   std::string unit = "games";     ///< plural noun printed after the counts and in the rate
@@ -88,4 +88,4 @@ class ProgressPrinter {
   std::optional<double> last_print_s_;
 };
 
-}  // namespace core
+}  // namespace exec

@@ -1,4 +1,4 @@
-#include "core/progress.h"
+#include "exec/progress.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace core {
+namespace exec {
 
 Progress::Progress(std::size_t total, std::size_t already_done, double start_s,
                    ProgressConfig config)
@@ -90,4 +90,4 @@ ProgressPrinter::Clock ProgressPrinter::SteadyClock() {
   };
 }
 
-}  // namespace core
+}  // namespace exec

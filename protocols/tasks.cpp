@@ -1,4 +1,4 @@
-#include "referee/tasks.h"
+#include "protocols/tasks.h"
 
 #include <chrono>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "referee/simulation.h"
-#include "referee/single_robot.h"
-#include "referee/speed_run.h"
+#include "protocols/single_robot.h"
+#include "protocols/speed_run.h"
 
-namespace referee {
+namespace protocols {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -45,14 +45,14 @@ Eigen::Vector3d DriveBallStartPose(const DriveBallConfig& config) {
   return Eigen::Vector3d(distance * std::cos(bearing), distance * std::sin(bearing), yaw);
 }
 
-TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen::Vector2d& ball_m,
+agent::behavior::TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen::Vector2d& ball_m,
                      const Eigen::Vector2d& goal_m) {
   constexpr double kBehindM = 0.22;  // torso centre behind the ball's centre when aligned
   constexpr double kAlignedLateralM = 0.07;
   constexpr double kAlignedHeadingRad = 20.0 * kPi / 180.0;
   constexpr double kSideStepM = 0.4;  // how wide to go round a ball the robot is in front of
-  TaskGoal goal;
-  goal.kind = TaskGoal::Kind::kGoTo;
+  agent::behavior::TaskGoal goal;
+  goal.kind = agent::behavior::TaskGoal::Kind::kGoTo;
   Eigen::Vector2d dir = goal_m - ball_m;
   if (dir.norm() < 1e-6) dir = Eigen::Vector2d::UnitX();
   dir.normalize();
@@ -85,23 +85,23 @@ TaskGoal DribbleGoal(const Eigen::Vector2d& self_m, double yaw_rad, const Eigen:
   return goal;
 }
 
-DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& sets) {
+DriveBallResult RunDriveBall(const DriveBallConfig& config, const agent::behavior::TaskWalkSets& sets) {
   const auto wall_start = std::chrono::steady_clock::now();
   DriveBallResult result;
   result.seed = config.seed;
 
-  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, true));
+  referee::Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, true));
 
   const Eigen::Vector3d start = DriveBallStartPose(config);
   result.start_pose = start;
-  RobotPose pose;
+  referee::RobotPose pose;
   pose.torso_position_m.x() = start.x();
   pose.torso_position_m.y() = start.y();
   pose.heading_rad = start.z();
-  auto mover_owned = std::make_unique<TaskMover>(sets, config.policy);
-  TaskMover* mover = mover_owned.get();
-  const RobotId robot =
-      sim.AddRobot(RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(mover_owned));
+  auto mover_owned = std::make_unique<agent::behavior::TaskMover>(sets, config.policy);
+  agent::behavior::TaskMover* mover = mover_owned.get();
+  const referee::RobotId robot =
+      sim.AddRobot(referee::RobotSetup{"holowalk", agent::Side::kLeft, 2, pose}, std::move(mover_owned));
   sim.mutable_world().SetBall(Eigen::Vector3d(0, 0, config.field.ball_radius_m),
                               Eigen::Vector3d::Zero());
   const Eigen::Vector2d goal(config.field.half_length_m(), 0.0);
@@ -109,7 +109,7 @@ DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& 
 
   bool was_fallen = false;
   try {
-    const auto cycles = static_cast<int64_t>(std::llround(config.seconds / World::kStepS));
+    const auto cycles = static_cast<int64_t>(std::llround(config.seconds / referee::World::kStepS));
     for (int64_t i = 0; i < cycles; ++i) {
       const auto& before = sim.world().Readings(robot);
       const Eigen::Vector3d forward = before.torso_pose.linear() * Eigen::Vector3d::UnitY();
@@ -118,7 +118,7 @@ DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& 
                                  sim.world().Ball().position_m.head<2>(), goal));
       sim.Cycle();
       const auto& r = sim.world().Readings(robot);
-      const bool fallen = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
+      const bool fallen = referee::IsFallen(r);
       if (fallen && !was_fallen) ++result.falls;
       was_fallen = fallen;
     }
@@ -137,4 +137,4 @@ DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& 
   return result;
 }
 
-}  // namespace referee
+}  // namespace protocols

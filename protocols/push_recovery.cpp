@@ -1,4 +1,4 @@
-#include "referee/push_recovery.h"
+#include "protocols/push_recovery.h"
 
 #include <cmath>
 #include <numbers>
@@ -8,17 +8,17 @@
 #include "core/error.h"
 #include "core/random.h"
 #include "referee/simulation.h"
-#include "referee/single_robot.h"
-#include "referee/solo_walker.h"
-#include "referee/speed_run.h"
+#include "protocols/single_robot.h"
+#include "protocols/solo_walker.h"
+#include "protocols/speed_run.h"
 
-namespace referee {
+namespace protocols {
 
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-int64_t Cycles(double seconds) { return static_cast<int64_t>(std::llround(seconds / World::kStepS)); }
+int64_t Cycles(double seconds) { return static_cast<int64_t>(std::llround(seconds / referee::World::kStepS)); }
 
 }  // namespace
 
@@ -26,8 +26,8 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
   PushTrialResult result;
   result.seed = config.seed;
 
-  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
-  const RobotPose pose = JitteredCentrePose(config.seed, "push/start-jitter",
+  referee::Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
+  const referee::RobotPose pose = JitteredCentrePose(config.seed, "push/start-jitter",
                                             config.jitter_position_m, config.jitter_heading_deg);
   core::Rng push_rng(core::DeriveSeed(config.seed, "push/push"));
   const double push_at_s = config.walk_before_push_s + push_rng.Uniform(0.0, config.push_time_jitter_s);
@@ -56,24 +56,24 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
       sim.Cycle();
       const auto& r = sim.world().Readings(robot);
       const double z = r.torso_pose.translation().z();
-      const double up = TorsoUprightness(r);
+      const double up = referee::TorsoUprightness(r);
       const bool getting_up = walker->status().mode == agent::WalkerMode::kGettingUp;
       if (getting_up && !was_getting_up) ++result.getups;
       was_getting_up = getting_up;
       if (i < push_start) continue;
-      if (IsFallen(z, up)) result.toppled = true;
+      if (referee::IsFallen(z, up)) result.toppled = true;
       if (stood_at < 0) {
         const bool standing = result.toppled && z > kStandingTorsoHeightM && up > kStandingUprightness;
         standing_run = standing ? standing_run + 1 : 0;
         if (standing_run >= hold_cycles) {
           stood_at = i;
           result.stood_again = true;
-          result.time_to_stand_s = static_cast<double>(i + 1 - hold_cycles - push_start) * World::kStepS;
+          result.time_to_stand_s = static_cast<double>(i + 1 - hold_cycles - push_start) * referee::World::kStepS;
           stood_position = r.torso_pose.translation();
         }
         if (stood_at < 0 && i + 1 >= recover_end) break;
       } else {
-        if (IsFallen(z, up)) result.fell_after = true;
+        if (referee::IsFallen(z, up)) result.fell_after = true;
         if (i - stood_at >= Cycles(config.walk_after_s)) {
           result.walked_after_m = (r.torso_pose.translation() - stood_position).head<2>().norm();
           break;
@@ -89,4 +89,4 @@ PushTrialResult RunPushTrial(const PushTrialConfig& config, const agent::walk::W
   return result;
 }
 
-}  // namespace referee
+}  // namespace protocols

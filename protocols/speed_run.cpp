@@ -1,4 +1,4 @@
-#include "referee/speed_run.h"
+#include "protocols/speed_run.h"
 
 #include <chrono>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include "agent/walker.h"
 #include "core/error.h"
 #include "referee/simulation.h"
-#include "referee/single_robot.h"
-#include "referee/solo_walker.h"
+#include "protocols/single_robot.h"
+#include "protocols/solo_walker.h"
 
-namespace referee {
+namespace protocols {
 
 namespace {
 
@@ -21,10 +21,6 @@ double WrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 }  // namespace
 
-bool IsFallen(double torso_height_m, double uprightness) {
-  return torso_height_m < kFallenTorsoHeightM || uprightness < kFallenUprightness;
-}
-
 SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
                                const agent::walk::WalkParams& walk) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -32,20 +28,20 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
   result.seed = config.seed;
   result.direction_deg = config.direction_deg;
 
-  Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
-  const RobotPose pose = JitteredCentrePose(config.seed, "speed/start-jitter",
+  referee::Simulation sim(SingleRobotConfig(config.field, config.profile, config.seed, false));
+  const referee::RobotPose pose = JitteredCentrePose(config.seed, "speed/start-jitter",
                                             config.jitter_position_m, config.jitter_heading_deg);
 
   const auto [robot, walker] = AddSoloWalker(sim, config.field, walk, pose);
 
-  const auto stand_cycles = static_cast<int64_t>(std::llround(config.stand_s / World::kStepS));
-  const auto walk_cycles = static_cast<int64_t>(std::llround(config.walk_s / World::kStepS));
+  const auto stand_cycles = static_cast<int64_t>(std::llround(config.stand_s / referee::World::kStepS));
+  const auto walk_cycles = static_cast<int64_t>(std::llround(config.walk_s / referee::World::kStepS));
   bool was_fallen = false;
   auto track_falls = [&] {
     const auto& r = sim.world().Readings(robot);
-    const bool fallen = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
+    const bool fallen = referee::IsFallen(r);
     if (fallen && !was_fallen) ++result.falls;
-    if (fallen) result.time_fallen_s += World::kStepS;
+    if (fallen) result.time_fallen_s += referee::World::kStepS;
     was_fallen = fallen;
   };
 
@@ -110,4 +106,4 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
   return result;
 }
 
-}  // namespace referee
+}  // namespace protocols
