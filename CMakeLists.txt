@@ -26,9 +26,11 @@ include(cmake/holowalk.cmake)
 # here: see the holowalk_version target in app/CMakeLists.txt and cmake/version.cmake.
 find_package(Git QUIET)
 
-# Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app.
+# Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app;
+# simspark (the real simulator's protocols) uses agent and core only.
 add_subdirectory(core)
 add_subdirectory(agent)
+add_subdirectory(simspark)
 add_subdirectory(referee)
 add_subdirectory(params)
 add_subdirectory(league)

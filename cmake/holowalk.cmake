@@ -62,7 +62,7 @@ function(holowalk_test folder)
     target_compile_definitions(${target} PRIVATE
       HOLOWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       HOLOWALK_BINARY="$<TARGET_FILE:holowalk>")
-    if(NOT folder STREQUAL "core" AND NOT folder STREQUAL "agent")
+    if(NOT folder STREQUAL "core" AND NOT folder STREQUAL "agent" AND NOT folder STREQUAL "simspark")
       add_dependencies(${target} holowalk)
     endif()
     add_dependencies(holowalk_tests ${target})

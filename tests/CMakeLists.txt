@@ -5,6 +5,7 @@ add_custom_target(holowalk_tests)
 
 holowalk_test(core DEPS holowalk::core)
 holowalk_test(agent DEPS holowalk::agent)
+holowalk_test(simspark DEPS holowalk::simspark)
 holowalk_test(referee DEPS holowalk::referee)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)

@@ -1,0 +1,1 @@
+holowalk_library(simspark DEPS holowalk::agent holowalk::core)
