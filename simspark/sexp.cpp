@@ -11,9 +11,9 @@ namespace {
 
 bool IsSpace(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-bool IsAtomByte(unsigned char c) {
-  return c > 0x20 && c != 0x7f && c != '(' && c != ')' && c != '"';
-}
+// A byte that may continue a bare atom ('"' only starts a quoted atom at the start of one:
+// SimSpark forwards say messages such as ab"cd unchanged).
+bool IsAtomByte(unsigned char c) { return c > 0x20 && c != 0x7f && c != '(' && c != ')'; }
 
 // One list being read: its items so far and where its '(' was.
 struct OpenList {
@@ -219,7 +219,7 @@ int64_t ParseInteger(const Sexp& atom, std::string_view message, std::string_vie
 }
 
 bool IsBareAtom(std::string_view text) {
-  if (text.empty()) return false;
+  if (text.empty() || text.front() == '"') return false;
   for (const char c : text)
     if (!IsAtomByte(static_cast<unsigned char>(c))) return false;
   return true;

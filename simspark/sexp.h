@@ -4,8 +4,9 @@
 //
 // Grammar (what rcssserver3d's sfsexp-based parser and printer produce and accept):
 //   message := item*            item := atom | list          list := '(' item* ')'
-//   atom    := one or more bytes other than whitespace, '(' , ')' and '"'
-//            | '"' (any byte but '"' and '\', or '\' followed by any byte)* '"'
+//   atom    := a byte other than whitespace, '(', ')' and '"', then bytes other than whitespace,
+//              '(' and ')' (a '"' inside a bare atom is an ordinary byte: ab"cd)
+//            | '"' (any byte but '"' and '\\', or '\\' followed by any byte)* '"'
 // Whitespace is space, tab, CR and LF. NUL bytes after the last item are ignored (some agents
 // terminate their messages with one); any other control byte is an error.
 //
@@ -115,7 +116,8 @@ class SexpWriter {
   /// Opens a list whose first item is `name` ("" opens a list with no name).
   SexpWriter& Open(std::string_view name = {});
   SexpWriter& Close();
-  /// An atom; quoted (with \" and \\ escapes) when it is empty or holds a byte an atom may not.
+  /// An atom; quoted (with \" and \\ escapes) when it is empty, starts with '"' or holds a byte
+  /// a bare atom may not.
   SexpWriter& Atom(std::string_view text);
   /// A number with the writer's decimals; non-finite values are written as 0.
   SexpWriter& Number(double value);
@@ -143,8 +145,8 @@ class SexpWriter {
 /// One S-expression as text (atoms quoted where needed).
 std::string ToText(const Sexp& sexp);
 
-/// Whether `text` can be written as a bare atom (non-empty, no whitespace, parentheses, quotes
-/// or control bytes).
+/// Whether `text` can be written as a bare atom (non-empty, not starting with '"', no
+/// whitespace, parentheses or control bytes).
 bool IsBareAtom(std::string_view text);
 
 }  // namespace simspark

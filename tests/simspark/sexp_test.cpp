@@ -61,6 +61,8 @@ TEST_CASE("sexp accepts whitespace, empty lists, quoted atoms and trailing NULs"
   CHECK(a[2][1].text() == "x y\")");
   CHECK(a[2][1].quoted());
   CHECK(a[2][2].text() == "c");
+  // A quote inside a bare atom is an ordinary byte (SimSpark forwards such say messages).
+  CHECK(ReadSexps("(hear 1.00 self ab\"cd)")[0][3].text() == "ab\"cd");
   CHECK(ReadSexps("").empty());
   CHECK(ReadSexps("   ").empty());
 }
@@ -135,8 +137,9 @@ TEST_CASE("sexp writer prints as SimSpark does and reads back", "[simspark][sexp
   CHECK(items[2][1].text() == "two words");
   for (const Sexp& s : items) CHECK(ReadSexps(simspark::ToText(s)).front() == s);
   SexpWriter more(4);
-  more.Open().Number(1.0 / 3).Integer(-7).Atom("").Atom("a\"b").Close();
-  CHECK(more.str() == "(0.3333 -7 \"\" \"a\\\"b\")");
+  more.Open().Number(1.0 / 3).Integer(-7).Atom("").Atom("a\"b").Atom("\"q").Close();
+  CHECK(more.str() == "(0.3333 -7 \"\" a\"b \"\\\"q\")");
+  CHECK(ReadSexps(more.str())[0][4].text() == "\"q");
   CHECK(simspark::IsBareAtom("lae3"));
   CHECK_FALSE(simspark::IsBareAtom("a b"));
   CHECK_FALSE(simspark::IsBareAtom("(x"));
