@@ -27,11 +27,13 @@ include(cmake/holowalk.cmake)
 find_package(Git QUIET)
 
 # Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app;
-# simspark (the real simulator's protocols) uses agent and core only.
+# simspark (the real simulator's protocols) uses agent and core only; serve (holowalk's world
+# as a SimSpark server) composes simspark and referee.
 add_subdirectory(core)
 add_subdirectory(agent)
 add_subdirectory(simspark)
 add_subdirectory(referee)
+add_subdirectory(serve)
 add_subdirectory(params)
 add_subdirectory(league)
 add_subdirectory(reports)

@@ -42,6 +42,8 @@ class Connection {
   /// Connects within `timeout_s`. Throws core::Error kRuntime for an unknown host, a refused
   /// connection ("is a server listening on HOST:PORT?") or a timeout.
   static Connection Open(const Endpoint& server, double timeout_s);
+  /// A closed connection.
+  Connection() = default;
   /// Takes ownership of a connected socket.
   Connection(int fd, std::string peer, uint32_t max_frame_bytes = kDefaultMaxFrameBytes);
   ~Connection();

@@ -1,0 +1,1 @@
+holowalk_library(serve DEPS holowalk::simspark holowalk::referee)
