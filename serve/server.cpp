@@ -121,16 +121,21 @@ void Server::ReadLobbyMessage(AgentSlot& slot, const std::string& message) {
   for (int j = 0; j < agent::kNumJoints; ++j)
     if (m.joint_velocity_rad_s[j]) slot.action.joint_velocity_rad_s[j] = *m.joint_velocity_rad_s[j];
   if (m.syn) slot.unanswered = std::max(0, slot.unanswered - 1);
+  slot.lobby_reply_due = slot.scene.has_value();
+}
+
+void Server::SendLobbyPercept(AgentSlot& slot) {
   simspark::PerceptorExtras extras;
   extras.announce_side_unum = slot.inited && !slot.announced;
   slot.announced = slot.announced || slot.inited;
-  if (!slot.scene) return;
   slot.connection.Send(simspark::WritePerceptors(LobbyPercept(slot), config_.style, extras));
   ++slot.unanswered;
+  slot.lobby_reply_due = false;
 }
 
 void Server::Lobby() {
   const auto start = Clock::now();
+  auto tick = Clock::now();
   for (;;) {
     if (stop_.load()) return;
     AcceptNew(/*refuse=*/false);
@@ -151,6 +156,16 @@ void Server::Lobby() {
           ++s->messages;
           ReadLobbyMessage(*s, *message);
         }
+      } catch (const core::Error& e) {
+        Drop(*s, e.what());
+      }
+    }
+    if (Since(tick) < referee::World::kStepS) continue;
+    tick = Clock::now();
+    for (const auto& s : slots_) {
+      if (s->gone || !s->lobby_reply_due) continue;
+      try {
+        SendLobbyPercept(*s);
       } catch (const core::Error& e) {
         Drop(*s, e.what());
       }

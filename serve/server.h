@@ -86,6 +86,7 @@ struct AgentSlot {
   /// Percepts sent that no (syn) answered yet (sync mode waits until it is 0: an agent that had
   /// a lobby percept in flight when the world started answers both, in order).
   int unanswered = 0;
+  bool lobby_reply_due = false; ///< lobby: a message came since the last lobby percept
   int64_t messages = 0;
   std::string end;              ///< why it left
 };
@@ -143,6 +144,7 @@ class Server {
   void Lobby();
   void AcceptNew(bool refuse);
   void ReadLobbyMessage(AgentSlot& slot, const std::string& message);
+  void SendLobbyPercept(AgentSlot& slot);
   void BuildWorld();
   void SendPercepts();
   void CollectReplies();
