@@ -16,6 +16,7 @@
 #include "agent/behavior/behavior.h"
 #include "agent/behavior/view.h"
 #include "agent/percept.h"
+#include "agent/set_role_reporter.h"
 #include "agent/walk/walk_params.h"
 #include "agent/walker.h"
 #include "agent/world_model/world_model.h"
@@ -52,13 +53,14 @@ behavior::BehaviorView ViewFromWorldState(const world_model::WorldState& state);
 /// Which set roles a switching rule needs.
 std::vector<behavior::SetRole> RequiredSetRoles(behavior::SwitchingRule rule);
 
-class SoccerAgent : public Agent {
+class SoccerAgent : public Agent, public SetRoleReporter {
  public:
   /// Throws a usage error if a set the switching rule needs is missing.
   SoccerAgent(SoccerAgentConfig config, uint64_t seed,
               std::shared_ptr<const world_model::FieldMap> map = nullptr);
 
   Action Think(const Percept& percept) override;
+  int SetRoleInUse() const override { return static_cast<int>(set_in_use_); }
 
   const behavior::Decision& decision() const { return decision_; }
   const Walker& walker() const { return walker_; }

@@ -2,6 +2,8 @@
 // object (format holowalk-game/1, which the league relies on) on stdout and a one-line summary
 // on stderr; exit 0 also when a physics failure aborted the game ("status":"aborted").
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/replay_support.h"
 #include "core/error.h"
 #include "params/agent_def.h"
 #include "referee/game.h"
@@ -25,6 +28,7 @@ struct GameOptions {
   uint64_t seed = 1;
   double half_seconds = 300.0;
   std::string profile = "fast";
+  ReplayOutput replay;
 };
 
 const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
@@ -85,6 +89,7 @@ Json TelemetryJson(const referee::GameResult& r) {
 void RunGameCommand(const GameOptions& o) {
   if (!(o.half_seconds > 0))
     throw core::UsageError("--half-seconds {} must be positive", o.half_seconds);
+  CheckReplayOutput(o.replay);
   const auto profile = referee::ProfileByName(o.profile);
   const params::AgentDefinition left = params::LoadAgentDefinition(o.left);
   const params::AgentDefinition right = params::LoadAgentDefinition(o.right);
@@ -93,10 +98,9 @@ void RunGameCommand(const GameOptions& o) {
   config.profile = profile;
   config.seed = o.seed;
   config.half_seconds = o.half_seconds;
-  // Team names must differ for vision; the side keeps them apart in self-play.
-  const referee::GameResult r =
-      referee::RunGame(config, params::TeamFor(left, left.name + "-L", config.team_size),
-                       params::TeamFor(right, right.name + "-R", config.team_size));
+  const RecordedGame game =
+      PlayGame(left, right, config, o.replay.path.empty() ? 0.0 : o.replay.hz);
+  const referee::GameResult& r = game.result;
 
   Json out;
   out["format"] = "holowalk-game/1";
@@ -119,6 +123,13 @@ void RunGameCommand(const GameOptions& o) {
              left.name, r.score_left, r.score_right, right.name, o.seed,
              referee::ProfileName(profile), o.half_seconds, r.aborted ? "ABORTED" : "ok", r.wall_s,
              r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0, r.aborted ? ": " + r.error : "");
+  if (o.replay.path.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  WriteReplayOutput(o.replay, game.replay);
+  const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr, "replay: recording {:.3f} s in the game loop + {:.3f} s writing = {:.2f}% of the "
+             "game's {:.1f} s wall time\n", game.recording_wall_s, write_s,
+             100.0 * (game.recording_wall_s + write_s) / std::max(1e-9, r.wall_s), r.wall_s);
 }
 
 void AddGame(CLI::App& root) {
@@ -132,6 +143,9 @@ void AddGame(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--profile", options.profile, "Physics profile: fast or faithful")
       ->capture_default_str();
+  cmd->add_option("--replay", options.replay.path,
+                  "Also record a replay of the game to this file (holowalk view FILE draws it)");
+  AddReplayFlags(cmd, options.replay, /*formats=*/true);
   cmd->callback([] { RunGameCommand(options); });
 }
 

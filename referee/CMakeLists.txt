@@ -1,1 +1,1 @@
-holowalk_library(referee DEPS holowalk::agent PkgConfig::ODE)
+holowalk_library(referee DEPS holowalk::agent PkgConfig::ODE ZLIB::ZLIB)

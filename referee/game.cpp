@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "agent/set_role_reporter.h"
 #include "core/error.h"
 #include "core/hash.h"
 #include "referee/speed_run.h"
@@ -22,7 +23,7 @@ size_t SideIndex(agent::Side side) { return side == agent::Side::kLeft ? 0 : 1; 
 const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
 
 // Times the agent's Think into a shared counter.
-class TimedAgent : public agent::Agent {
+class TimedAgent : public agent::Agent, public agent::SetRoleReporter {
  public:
   TimedAgent(std::unique_ptr<agent::Agent> inner, double* seconds)
       : inner_(std::move(inner)), seconds_(seconds) {}
@@ -31,6 +32,10 @@ class TimedAgent : public agent::Agent {
     agent::Action action = inner_->Think(percept);
     *seconds_ += Seconds(Clock::now() - start);
     return action;
+  }
+  int SetRoleInUse() const override {
+    const auto* r = dynamic_cast<const agent::SetRoleReporter*>(inner_.get());
+    return r ? r->SetRoleInUse() : -1;
   }
 
  private:
@@ -101,6 +106,7 @@ void RulesAdapter::AfterStep(World& world, GameStatus& status) {
     }
   }
   last_events_ = std::move(step.events);
+  last_moves_ = std::move(step.moves);
   state_ = std::move(step.next);
   status.play_mode = state_.play_mode;
   status.game_time_s = state_.game_time_s();

@@ -67,6 +67,8 @@ class RulesAdapter : public RulesHook {
   const std::vector<GoalRecord>& goals() const { return goals_; }
   /// The events of the last AfterStep.
   const std::vector<RulesEvent>& last_events() const { return last_events_; }
+  /// The robot moves of the last AfterStep.
+  const std::vector<RobotMove>& last_moves() const { return last_moves_; }
   /// Wall time spent in AfterStep so far.
   double wall_s() const { return wall_s_; }
 
@@ -83,6 +85,7 @@ class RulesAdapter : public RulesHook {
   RulesTally tally_;
   std::vector<GoalRecord> goals_;
   std::vector<RulesEvent> last_events_;
+  std::vector<RobotMove> last_moves_;
   double wall_s_ = 0.0;
 };
 

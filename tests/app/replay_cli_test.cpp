@@ -1,0 +1,164 @@
+// holowalk game --replay, holowalk view and holowalk replay --db from the command line: the
+// replay records the game without changing it, its events agree with its frames, the viewer page
+// is self-contained, bad files and flags are refused, and a stored league game is played again
+// only when build, agents, sets and the stored hashes all match.
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "referee/replay.h"
+#include "tests/app/run_command.h"
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("holowalk-replay-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int Sql(const fs::path& db, const std::string& statement) {
+  return std::system(("sqlite3 " + db.string() + " \"" + statement + "\"").c_str());
+}
+
+const std::string kGame = "game --left Initial --right GoToTarget --seed 5 --half-seconds 6";
+
+}  // namespace
+
+TEST_CASE("game --replay records the game without changing it", "[app][replay]") {
+  const fs::path dir = TempDir("game");
+  const auto plain = RunHolowalk(kGame);
+  REQUIRE(plain.status == 0);
+  const auto recorded = RunHolowalk(kGame + " --replay " + (dir / "g.hwr").string());
+  REQUIRE(recorded.status == 0);
+  const Json a = Json::parse(plain.out), b = Json::parse(recorded.out);
+  CHECK(a["telemetry"]["world_hash"] == b["telemetry"]["world_hash"]);
+  CHECK(a["telemetry"]["result_hash"] == b["telemetry"]["result_hash"]);
+  CHECK_THAT(recorded.err, Catch::Contains("% of the game's"));
+
+  const referee::Replay r = referee::ReadReplayFile(dir / "g.hwr");
+  CHECK(r.kind == "game");
+  CHECK(r.hz == 10);
+  REQUIRE(r.robots.size() == 18);
+  CHECK(r.robots[0].agent == "Initial");
+  CHECK(r.robots[17].agent == "GoToTarget");
+  CHECK(r.info["teams"]["right"]["agent"] == "GoToTarget");
+  CHECK(r.info["result"]["world_hash"] == b["telemetry"]["world_hash"]);
+  // One frame every 5 cycles over the whole game, and the last state.
+  const double simulated = b["simulated_s"];
+  CHECK(std::abs(static_cast<double>(r.frames.size()) - simulated * 10) <= 1.5);
+  CHECK(r.frames.back().play_mode == agent::PlayMode::kGameOver);
+  CHECK(r.frames.back().score_left == b["score"]["left"]);
+  // Every frame's fallen flags follow the fall and get-up events before it.
+  std::map<std::pair<int, int>, bool> fallen;
+  size_t e = 0;
+  int falls = 0;
+  for (const auto& f : r.frames) {
+    for (; e < r.events.size() && r.events[e].time_s <= f.time_s + 1e-9; ++e) {
+      const auto& ev = r.events[e];
+      if (ev.kind == "fall" || ev.kind == "get_up")
+        fallen[{static_cast<int>(*ev.side), ev.unum}] = ev.kind == "fall";
+      falls += ev.kind == "fall";
+    }
+    for (size_t i = 0; i < r.robots.size(); ++i)
+      CHECK(f.robots[i].fallen == fallen[{static_cast<int>(r.robots[i].side), r.robots[i].unum}]);
+  }
+  CHECK(falls == b["telemetry"]["falls"]["left"].get<int>() + b["telemetry"]["falls"]["right"].get<int>());
+  // The kick-off is among the events, and the walk set in use is recorded for every robot.
+  bool kick_off = false;
+  for (const auto& ev : r.events) kick_off |= ev.kind == "play_mode" && ev.detail == "KickOff_Left";
+  CHECK(kick_off);
+  CHECK(r.frames.back().robots[0].set_role == 0);    // Initial: its one `walk` set
+  CHECK(r.frames.back().robots[17].set_role == 0);   // GoToTarget: also a single set
+  fs::remove_all(dir);
+}
+
+TEST_CASE("view writes one self-contained page, and refuses a bad replay", "[app][replay]") {
+  const fs::path dir = TempDir("view");
+  REQUIRE(RunHolowalk("game --left Initial --right Initial --half-seconds 1 --replay " + (dir / "g.hwr").string()).status == 0);
+  const auto view = RunHolowalk("view " + (dir / "g.hwr").string() + " --out " + (dir / "p.html").string());
+  REQUIRE(view.status == 0);
+  const std::string page = ReadWhole(dir / "p.html");
+  CHECK_THAT(page, Catch::StartsWith("<!doctype html>"));
+  CHECK_THAT(page, Catch::Contains("three.js r149") && Catch::Contains("MIT License"));
+  // Nothing is loaded from elsewhere: no external scripts, styles, images or fetches.
+  for (const char* external : {"<script src", "<link", "<img", "fetch(", "import("})
+    CHECK(page.find(external) == std::string::npos);
+  CHECK(page.find("{{") == std::string::npos);
+
+  // Truncated, another format, another version: a usage error naming the file and the problem.
+  const std::string bytes = ReadWhole(dir / "g.hwr");
+  std::ofstream(dir / "cut.hwr", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::ofstream(dir / "text.hwr") << "{\"format\": \"holowalk-game/1\"}\n";
+  std::string v2 = bytes;
+  v2[8] = 2;
+  std::ofstream(dir / "v2.hwr", std::ios::binary) << v2;
+  const std::map<std::string, std::string> expected = {
+      {"cut.hwr", "truncated"}, {"text.hwr", "not a holowalk replay"}, {"v2.hwr", "format version 2"}};
+  for (const auto& [file, what] : expected) {
+    const auto bad = RunHolowalk("view " + (dir / file).string() + " --out " + (dir / "x.html").string());
+    CHECK(bad.status == 2);
+    CHECK_THAT(bad.err, Catch::Contains(file) && Catch::Contains(what));
+    CHECK_FALSE(fs::exists(dir / "x.html"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("replay flags out of range are usage errors", "[app][replay]") {
+  const auto hz = RunHolowalk(kGame + " --replay /tmp/x.hwr --replay-hz 0");
+  CHECK(hz.status == 2);
+  CHECK_THAT(hz.err, Catch::Contains("--replay-hz 0") && Catch::Contains("1..50"));
+  const auto format = RunHolowalk(kGame + " --replay /tmp/x.hwr --format mp4");
+  CHECK(format.status == 2);
+  CHECK_THAT(format.err, Catch::Contains("--format `mp4`") && Catch::Contains("roboviz"));
+  const auto folder = RunHolowalk(kGame + " --replay /nonexistent/dir/x.hwr");
+  CHECK(folder.status == 2);
+  CHECK_THAT(folder.err, Catch::Contains("/nonexistent/dir"));
+}
+
+TEST_CASE("replay --db plays a stored game again and refuses when anything differs",
+          "[app][replay]") {
+  const fs::path dir = TempDir("db");
+  std::ofstream(dir / "tiny.toml") << "name = \"tiny\"\nagents = [\"Initial\", \"GoToTarget\"]\n"
+                                      "games_per_pairing = 2\nhalf_seconds = 3\nprofile = \"fast\"\n"
+                                      "seed = 9\njobs = 2\n";
+  const fs::path db = dir / "tiny.db";
+  const auto run = RunHolowalk("league run " + (dir / "tiny.toml").string() + " --db " + db.string());
+  REQUIRE(run.status == 0);
+  const fs::path out = dir / "g2.hwr";
+  const auto ok = RunHolowalk("replay --db " + db.string() + " --game 2 --out " + out.string());
+  REQUIRE(ok.status == 0);
+  CHECK_THAT(ok.err, Catch::Contains("hashes match the store"));
+  const referee::Replay r = referee::ReadReplayFile(out);
+  CHECK(r.info["league"]["game_id"] == 2);
+  CHECK(r.robots[0].agent == "GoToTarget");  // game 2 swaps the sides
+
+  auto refused = [&](const std::string& extra, const std::string& what) {
+    fs::remove(out);
+    const auto res = RunHolowalk("replay --db " + db.string() + " --game 2 --out " + out.string() + extra);
+    CHECK(res.status == 2);
+    CHECK_THAT(res.err, Catch::Contains("game 2 cannot be replayed") && Catch::Contains(what));
+    CHECK_FALSE(fs::exists(out));
+  };
+  REQUIRE(Sql(db, "UPDATE result SET build = 'holowalk 0.0.9 (git 1234567)' WHERE game_id = 2") == 0);
+  refused("", "build: ");
+  CHECK(RunHolowalk("replay --db " + db.string() + " --game 2 --any-build --out " + out.string()).status == 0);
+  REQUIRE(Sql(db, "UPDATE result SET telemetry = json_set(telemetry, '$.world_hash', '00000000000000ff') WHERE game_id = 2") == 0);
+  refused(" --any-build", "world hash: ");
+  REQUIRE(Sql(db, "UPDATE result SET left_hash = 'abcdef0123456789', left_set_hashes = json_set(left_set_hashes, '$.goToTarget', 'f00') WHERE game_id = 2") == 0);
+  refused(" --any-build", "left agent GoToTarget: hash");
+  refused(" --any-build", "set `goToTarget` hash");
+
+  const auto missing = RunHolowalk("replay --db " + db.string() + " --game 99 --out " + out.string());
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.err, Catch::Contains("--game 99"));
+  fs::remove_all(dir);
+}
