@@ -19,6 +19,7 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
 
 include(cmake/holowalk.cmake)
 
@@ -28,12 +29,16 @@ find_package(Git QUIET)
 
 # Dependencies point one way: core <- agent <- referee <- protocols <- params <- league <-
 # reports <- app, a folder using only those before it; exec (worker processes and Slurm, on core)
-# is used by the folders that need it: params and league run workers, app serves them.
+# is used by the folders that need it: params and league run workers, app serves them; simspark
+# (the real simulator's protocols) uses agent and core only; serve (holowalk's world as a
+# SimSpark server) composes simspark and referee.
 add_subdirectory(core)
 add_subdirectory(exec)
 add_subdirectory(agent)
+add_subdirectory(simspark)
 add_subdirectory(referee)
 add_subdirectory(protocols)
+add_subdirectory(serve)
 add_subdirectory(params)
 add_subdirectory(league)
 add_subdirectory(reports)

@@ -42,7 +42,7 @@ endfunction()
 # executable FOLDER_NAME_test, each TEST_CASE registered with CTest as "FOLDER_NAME_test: case".
 # Tags starting with "." (e.g. [.slow]) hide a case from CTest; run it by hand.
 # Test folders whose tests never run the holowalk executable (they build without waiting for it).
-set(HOLOWALK_TESTS_WITHOUT_BINARY core exec agent)
+set(HOLOWALK_TESTS_WITHOUT_BINARY core exec agent simspark)
 
 function(holowalk_test folder)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
