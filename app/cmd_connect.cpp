@@ -43,9 +43,6 @@ struct ConnectOptions {
   double silence_s = 60.0;
 };
 
-std::atomic<bool> g_stop{false};
-void OnStopSignal(int) { g_stop.store(true); }
-
 const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
 
 // One player's run: the client result, its falls (the agent's own fall detector on the
@@ -94,7 +91,7 @@ PlayerRun RunPlayer(const simspark::ClientConfig& config, const referee::TeamSet
           fall = agent::UpdateFallDetector(fall_params, fall, percept);
           if (was_up && fall.state != agent::FallState::kUpright) ++run.falls;
         },
-        &g_stop);
+        &ScopedStopSignals::flag());
   } catch (const core::Error& e) {
     run.error = e.what();
   }
@@ -116,7 +113,7 @@ void RunConnect(const ConnectOptions& o) {
   const simspark::Endpoint server = simspark::ParseEndpoint(o.server, 3100, "--server");
   const params::AgentDefinition def = params::LoadAgentDefinition(o.agent);
   const referee::TeamSetup team = params::TeamFor(def, o.team, std::max(o.team_size, 9));
-  ScopedStopSignals signals(g_stop, OnStopSignal);
+  ScopedStopSignals signals;
 
   std::vector<PlayerRun> runs(static_cast<size_t>(o.team_size));
   std::vector<std::thread> threads;

@@ -1,6 +1,7 @@
 // holowalk game: one 9 vs 9 game between two agents (DESIGN 6.5, 9). Prints exactly one JSON
-// object (format holowalk-game/1, which the league relies on) on stdout and a one-line summary
-// on stderr; exit 0 also when a physics failure aborted the game ("status":"aborted").
+// object (the game record, format holowalk-game/1: league/game_record.h) on stdout and a
+// one-line summary on stderr; exit 0 also when a physics failure aborted the game
+// ("status":"aborted").
 
 #include <algorithm>
 #include <chrono>
@@ -8,19 +9,17 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/replay_support.h"
 #include "core/error.h"
+#include "league/game_record.h"
 #include "params/agent_def.h"
 #include "referee/game.h"
 #include "referee/physics_profile.h"
 
 namespace app {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 struct GameOptions {
   std::string left;
@@ -30,61 +29,6 @@ struct GameOptions {
   std::string profile = "fast";
   ReplayOutput replay;
 };
-
-const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
-
-Json TeamJson(const params::AgentDefinition& def) {
-  Json sets = Json::object();
-  for (const auto& s : def.sets)
-    sets[std::string(agent::behavior::SetRoleName(s.role))] = s.set.content_hash;
-  return Json{{"agent", def.name}, {"agent_hash", def.agent_hash}, {"set_hashes", sets}};
-}
-
-Json CountsJson(const std::map<std::string, int>& counts) {
-  Json out = Json::object();
-  for (const auto& [k, v] : counts) out[k] = v;
-  return out;
-}
-
-Json TelemetryJson(const referee::GameResult& r) {
-  const referee::GameTelemetry& t = r.telemetry;
-  const auto& L = t.teams[0];
-  const auto& R = t.teams[1];
-  const double possession = L.possession_s + R.possession_s;
-  Json goals = Json::array();
-  for (const auto& g : t.goals) {
-    Json scorer = nullptr;
-    bool own_goal = false;
-    if (g.last_toucher) {
-      scorer = g.last_toucher->unum;
-      own_goal = g.last_toucher->side != g.side;
-    }
-    goals.push_back(Json{{"time_s", g.game_time_s}, {"side", SideName(g.side)},
-                         {"scorer_unum", scorer}, {"own_goal", own_goal}});
-  }
-  const double loop = t.loop_s > 0 ? t.loop_s : 1.0;
-  return Json{
-      {"game_time_s", r.game_time_s},
-      {"falls", {{"left", L.falls}, {"right", R.falls}}},
-      {"falls_near_robot", {{"left", L.falls_near_robot}, {"right", R.falls_near_robot}}},
-      {"falls_near_ball", {{"left", L.falls_near_ball}, {"right", R.falls_near_ball}}},
-      {"time_fallen_s", {{"left", L.time_fallen_s}, {"right", R.time_fallen_s}}},
-      {"possession_share",
-       {{"left", possession > 0 ? L.possession_s / possession : 0.0},
-        {"right", possession > 0 ? R.possession_s / possession : 0.0}}},
-      {"restarts", CountsJson(t.rules.restarts)},
-      {"goals", goals},
-      {"referee_actions",
-       {{"offences", CountsJson(t.rules.offences)},
-        {"moves", CountsJson(t.rules.moves)},
-        {"drop_balls", t.rules.drop_balls},
-        {"ball_placements", t.rules.ball_placements}}},
-      {"time_share",
-       {{"physics", t.physics_s / loop}, {"agents", t.agents_s / loop}, {"rules", t.rules_s / loop}}},
-      {"world_hash", fmt::format("{:016x}", r.world_hash)},
-      {"result_hash", fmt::format("{:016x}", r.result_hash)},
-  };
-}
 
 void RunGameCommand(const GameOptions& o) {
   if (!(o.half_seconds > 0))
@@ -102,22 +46,11 @@ void RunGameCommand(const GameOptions& o) {
       PlayGame(left, right, config, o.replay.path.empty() ? 0.0 : o.replay.hz);
   const referee::GameResult& r = game.result;
 
-  Json out;
-  out["format"] = "holowalk-game/1";
-  out["status"] = r.aborted ? "aborted" : "ok";
-  out["error"] = r.aborted ? Json(r.error) : Json(nullptr);
-  out["left"] = TeamJson(left);
-  out["right"] = TeamJson(right);
-  out["seed"] = o.seed;
-  out["half_seconds"] = o.half_seconds;
-  out["profile"] = std::string(referee::ProfileName(profile));
-  out["build"] = VersionString();
-  out["score"] = {{"left", r.score_left}, {"right", r.score_right}};
-  out["wall_s"] = r.wall_s;
-  out["simulated_s"] = r.simulated_s;
-  out["real_time_factor"] = r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0;
-  out["telemetry"] = TelemetryJson(r);
-  fmt::print("{}\n", out.dump());
+  const league::GameRecord record = league::MakeGameRecord(
+      r, left, right,
+      league::GameAsked{o.seed, o.half_seconds, std::string(referee::ProfileName(profile)),
+                        VersionString()});
+  fmt::print("{}\n", league::FormatGameRecord(record));
   std::fflush(stdout);
   fmt::print(stderr, "game: {} {} - {} {} (seed {}, {}, 2 x {:g} s) {} in {:.1f} s, RTF {:.1f}{}\n",
              left.name, r.score_left, r.score_right, right.name, o.seed,

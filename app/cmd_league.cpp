@@ -2,9 +2,6 @@
 // worker processes, here or on a Slurm cluster (--backend slurm), stored game by game in SQLite
 // (DESIGN 6.5, 7, 9).
 
-#include <signal.h>
-
-#include <atomic>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,10 +25,6 @@
 
 namespace app {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnStopSignal(int) { g_stop.store(true); }
 
 // SIGINT/SIGTERM set the stop flag while a league runs; a second one ends the process at once.
 
@@ -69,7 +62,7 @@ void Play(league::LeagueStore& store, const LeagueOptions& o, const exec::Backen
   run.max_attempts = info.config.retries + 1;
   run.standings_every = o.standings_every;
   run.progress_interval_s = o.progress_interval_s;
-  run.stop = &g_stop;
+  run.stop = &ScopedStopSignals::flag();
   run.backend = backend;
   if (run.backend.backend == exec::Backend::kLocal) {
     const auto queued = store.OpenSlurmTasks();
@@ -81,7 +74,7 @@ void Play(league::LeagueStore& store, const LeagueOptions& o, const exec::Backen
   }
   league::RunSummary summary;
   {
-    ScopedStopSignals signals(g_stop, OnStopSignal);
+    ScopedStopSignals signals;
     summary = league::RunLeague(store, run, std::cerr);
   }
   if (summary.interrupted) {

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -19,10 +18,6 @@
 
 namespace app {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnLearnStopSignal(int) { g_stop.store(true); }
 
 struct LearnOptions {
   std::string task;
@@ -66,7 +61,7 @@ void RunLearnCommand(const LearnOptions& o) {
   config.worker_argv = {SelfExecutable(), "evaluate"};
   config.build = VersionString();
   config.backend = BackendFrom(o.backend);
-  config.stop = &g_stop;
+  config.stop = &ScopedStopSignals::flag();
   if (const char* kill = std::getenv("HOLOWALK_TEST_KILL_AFTER_GENERATIONS"))
     config.kill_after_generations = std::atoi(kill);
   // The first SIGINT/SIGTERM stops the run: the evaluations in flight are cancelled, the partial
@@ -74,7 +69,7 @@ void RunLearnCommand(const LearnOptions& o) {
   // signal ends the process at once (ScopedStopSignals); committed generations stay either way.
   params::LearnSummary summary;
   {
-    ScopedStopSignals signals(g_stop, OnLearnStopSignal);
+    ScopedStopSignals signals;
     summary = params::RunLearn(config, std::cerr);
   }
   if (summary.interrupted)

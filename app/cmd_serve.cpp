@@ -36,10 +36,8 @@ struct ServeOptions {
   double max_seconds = 0.0;
 };
 
-std::atomic<bool> g_stop{false};
 serve::Server* g_server = nullptr;
-void OnStopSignal(int) {
-  g_stop.store(true);
+void StopServer() {
   if (g_server) g_server->Stop();
 }
 
@@ -70,7 +68,7 @@ void RunServe(const ServeOptions& o) {
   config.max_cycles = o.max_seconds > 0 ? static_cast<int64_t>(o.max_seconds / 0.02) : 0;
   serve::Server server(config);
   g_server = &server;
-  ScopedStopSignals signals(g_stop, OnStopSignal);
+  ScopedStopSignals signals({}, StopServer);
   fmt::print(stderr, "serve: agent port {} ({} profile, {} mode, {} agent{} a session); monitor "
                      "port {}: not served by this build\n",
              server.agent_port(), o.profile, config.sync ? "sync" : "real-time", o.agents,
@@ -97,7 +95,7 @@ void RunServe(const ServeOptions& o) {
       fmt::print(stderr, "serve: session {} ended ({}): {} robots, {:.1f} s simulated in {:.1f} s wall\n",
                  n, r.end, r.agents, r.simulated_s, r.wall_s);
     }
-    if (g_stop.load()) break;
+    if (ScopedStopSignals::flag().load()) break;
   }
   g_server = nullptr;
 }

@@ -1,36 +1,24 @@
-// holowalk speed: directional walking speeds (DESIGN 6.2, 9; the paper's Table 2).
+// holowalk speed: directional walking speeds (DESIGN 6.2, 9; the paper's Table 2). Wiring only:
+// the walk from params/walk_source.h, the campaign from league/speed_campaign.h, the table and
+// JSON from reports/speed_run_report.h.
 
-#include <signal.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <atomic>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
-#include "agent/behavior/set_switching.h"
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
-#include "exec/progress.h"
-#include "core/random.h"
-#include "core/stats.h"
-#include "core/text.h"
-#include "league/speed_store.h"
-#include "params/agent_def.h"
-#include "params/lookup.h"
-#include "params/parameter_set.h"
-#include "protocols/speed_run.h"
+#include "league/speed_campaign.h"
+#include "params/walk_source.h"
+#include "reports/speed_run_report.h"
 
 namespace app {
 namespace {
@@ -84,181 +72,18 @@ std::vector<double> ParseRange(const std::string& text) {
   return out;
 }
 
-std::string DirectionLabel(double deg, bool turn) {
-  if (turn) return "turn";
-  if (deg == 0.0) return "forward";
-  if (deg == 90.0) return "left";
-  if (deg == 180.0 || deg == -180.0) return "backward";
-  if (deg == -90.0) return "right";
-  return fmt::format("{:g} deg", deg);
-}
-
-// What walks in a speed run: a parameter set, or an agent whose switching rule picks a set per
-// direction (DESIGN 6.2: the rule is applied to a target 10 m away along d with turning
-// suppressed, so the bearing to the target stays d; with no ball, positioning never engages).
-struct Walk {
-  std::string name;
-  std::string hash;
-  std::optional<params::AgentDefinition> agent;
-  std::optional<params::ParameterSet> set;
-
-  const params::ParameterSet& SetFor(double direction_deg, bool turn) const {
-    if (set) return *set;
-    using agent::behavior::SetRole;
-    agent::behavior::SwitchingParams switching;
-    const double bearing = turn ? 180.0 : std::abs(std::remainder(direction_deg, 360.0));
-    SetRole role = agent->switching == agent::behavior::SwitchingRule::kSingle
-                       ? SetRole::kWalk
-                       : SetRole::kGoToTarget;
-    for (int i = 0; i < 2; ++i)  // settle the hysteresis: the bearing never changes
-      role = agent::behavior::ChooseSet(switching, agent->switching, role,
-                                        std::numeric_limits<double>::infinity(), bearing);
-    for (const auto& s : agent->sets)
-      if (s.role == role) return s.set;
-    return agent->sets.front().set;
+std::vector<double> Directions(const SpeedOptions& o) {
+  if (o.turn) {
+    if (!o.directions.empty() || !o.direction_range.empty())
+      throw core::UsageError("--turn turns in place; it takes no --direction or --directions");
+    return {0.0};
   }
-};
-
-// A name is a parameter set when params/sets has it, else an agent; a path is an agent file
-// when it has [agent] name.
-Walk LoadWalk(const std::string& name_or_path) {
-  Walk walk;
-  bool is_agent = false;
-  if (params::LooksLikePath(name_or_path)) {
-    is_agent = core::Document::LoadToml(name_or_path).Has("agent.name");
-  } else {
-    using params::ParamsKind;
-    const auto set = params::LookUpParamsFile(ParamsKind::kSet, name_or_path);
-    const auto agent = params::LookUpParamsFile(ParamsKind::kAgent, name_or_path);
-    if (!set.found && !agent.found) {
-      std::vector<std::string> all = set.known;
-      all.insert(all.end(), agent.known.begin(), agent.known.end());
-      throw core::UsageError(
-          "--walk `{}` is neither a parameter set (params/sets: {}) nor an agent (params/agents: "
-          "{}){}",
-          name_or_path, core::Join(set.known, ", "), core::Join(agent.known, ", "),
-          core::DidYouMean(name_or_path, all));
-    }
-    is_agent = !set.found;
-  }
-  if (is_agent) {
-    walk.agent = params::LoadAgentDefinition(name_or_path);
-    walk.name = walk.agent->name;
-    walk.hash = walk.agent->agent_hash;
-  } else {
-    walk.set = params::LoadParameterSet(name_or_path);
-    walk.name = walk.set->meta.name;
-    walk.hash = walk.set->content_hash;
-  }
-  return walk;
-}
-
-struct DirectionSummary {
-  std::string label;
-  double direction_deg = 0;
-  std::vector<protocols::SpeedTrialResult> trials;
-  std::string set_name;  ///< the parameter set that walked (an agent's rule picks it)
-};
-
-std::string Cell(double value, int precision) {
-  return std::isfinite(value) ? fmt::format("{:.{}f}", value, precision) : std::string("n/a");
-}
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnSpeedStopSignal(int) {
-  g_stop.store(true);
-  static const char kMessage[] =
-      "\nspeed: stopping after the trial in flight (finished trials are stored); Ctrl-C again "
-      "quits at once\n";
-  [[maybe_unused]] const auto written = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
-}
-
-// While a stored campaign plays, SIGINT/SIGTERM ask it to stop after the trial in flight; the
-// second one ends the process at once (every finished trial is already committed).
-
-// `--db`: the campaign of this walk and profile in the store; its trial list is stored before
-// play, only the trials without a result are played, and the summaries are read back from the
-// store (bit-exact doubles), so the table is the one an uninterrupted run without --db prints.
-template <typename TrialConfig>
-std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Walk& walk,
-                                                const std::vector<double>& directions,
-                                                referee::PhysicsProfileKind profile,
-                                                const TrialConfig& trial_config) {
-  league::SpeedCampaignConfig campaign_config;
-  campaign_config.walk = walk.name;
-  campaign_config.walk_kind = walk.agent ? "agent" : "set";
-  campaign_config.walk_hash = walk.hash;
-  campaign_config.walk_source = o.walk;
-  campaign_config.switching =
-      walk.agent ? std::string(agent::behavior::SwitchingRuleName(walk.agent->switching)) : "";
-  campaign_config.profile = std::string(referee::ProfileName(profile));
-  campaign_config.seed = o.seed;
-  campaign_config.seconds = o.seconds;
-  campaign_config.stand_seconds = o.stand_seconds;
-
-  std::vector<league::SpeedTrialPlan> plan;
-  std::vector<const params::ParameterSet*> sets;  // per direction
-  for (double d : directions) {
-    const params::ParameterSet& set = walk.SetFor(d, o.turn);
-    sets.push_back(&set);
-    for (int t = 0; t < o.trials; ++t) {
-      plan.push_back(league::SpeedTrialPlan{DirectionLabel(d, o.turn), d, o.turn, t,
-                                            league::SpeedTrialSeed(o.seed, t), set.meta.name,
-                                            set.content_hash});
-    }
-  }
-  league::SpeedStore store = league::SpeedStore::OpenForWriting(o.db);
-  const league::SpeedCampaign campaign =
-      store.FindOrCreateCampaign(campaign_config, VersionString());
-  const std::vector<league::SpeedTrial> trials = store.PlanTrials(campaign.id, plan);
-  std::map<std::string, const params::ParameterSet*> set_of_direction;
-  for (size_t di = 0; di < directions.size(); ++di)
-    set_of_direction[DirectionLabel(directions[di], o.turn)] = sets[di];
-
-  league::SpeedPlayOptions play;
-  play.build = VersionString();
-  play.stop = &g_stop;
-  play.progress_interval_s = 5.0;
-  league::SpeedPlaySummary summary;
-  {
-    ScopedStopSignals signals(g_stop, OnSpeedStopSignal);
-    size_t stored = 0;
-    for (const auto& t : trials) stored += store.Result(t.id) ? 1 : 0;
-    fmt::print(
-        stderr,
-        "speed: store {}, campaign of walk `{}` ({} profile): {} of {} trials stored, {} to play\n",
-        store.path(), campaign.config.walk, campaign.config.profile, stored, trials.size(),
-        trials.size() - stored);
-    summary = league::PlayMissingSpeedTrials(
-        store, trials,
-        [&](const league::SpeedTrial& t) {
-          return protocols::RunSpeedTrial(trial_config(t.plan.direction_deg, t.plan.seed),
-                                        set_of_direction.at(t.plan.direction)->walk);
-        },
-        play, std::cerr);
-  }
-  if (summary.interrupted) {
-    throw core::RuntimeError(
-        "speed interrupted: {} of {} trials stored ({} played now); run the same command again "
-        "to play the rest",
-        summary.already_done + summary.played, summary.planned, summary.played);
-  }
-
-  std::vector<DirectionSummary> summaries;
-  size_t next = 0;
-  for (size_t di = 0; di < directions.size(); ++di) {
-    DirectionSummary s{
-        DirectionLabel(directions[di], o.turn), directions[di], {}, sets[di]->meta.name};
-    for (int t = 0; t < o.trials; ++t, ++next) {
-      const auto record = store.Result(trials[next].id);
-      HOLOWALK_CHECK(record.has_value(), "speed trial {} has no result after play",
-                     trials[next].id);
-      s.trials.push_back(record->result);
-    }
-    summaries.push_back(std::move(s));
-  }
-  return summaries;
+  std::vector<double> directions;
+  for (const auto& d : o.directions) directions.push_back(ParseDirection(d));
+  if (!o.direction_range.empty())
+    for (double d : ParseRange(o.direction_range)) directions.push_back(d);
+  if (directions.empty()) directions = {0.0, 180.0, 90.0, -90.0};  // Table 2's directions
+  return directions;
 }
 
 void RunSpeed(const SpeedOptions& o) {
@@ -267,169 +92,33 @@ void RunSpeed(const SpeedOptions& o) {
   if (!(o.stand_seconds >= 0))
     throw core::UsageError("--stand-seconds {} must not be negative", o.stand_seconds);
   const auto profile = referee::ProfileByName(o.profile);
-  const Walk walk = LoadWalk(o.walk);
-
-  std::vector<double> directions;
-  if (o.turn) {
-    if (!o.directions.empty() || !o.direction_range.empty())
-      throw core::UsageError("--turn turns in place; it takes no --direction or --directions");
-    directions = {0.0};
-  } else {
-    for (const auto& d : o.directions) directions.push_back(ParseDirection(d));
-    if (!o.direction_range.empty())
-      for (double d : ParseRange(o.direction_range)) directions.push_back(d);
-    if (directions.empty()) directions = {0.0, 180.0, 90.0, -90.0};  // Table 2's directions
-  }
-
+  const params::WalkSource walk = params::LoadWalkSource(o.walk);
+  const league::SpeedRunConfig config{.walk_source = o.walk,
+                                      .directions_deg = Directions(o),
+                                      .turn = o.turn,
+                                      .hold_heading = o.hold_heading,
+                                      .seconds = o.seconds,
+                                      .stand_seconds = o.stand_seconds,
+                                      .trials = o.trials,
+                                      .seed = o.seed,
+                                      .profile = profile,
+                                      .db = o.db,
+                                      .build = VersionString(),
+                                      .stop = &ScopedStopSignals::flag()};
   fmt::print(stderr, "speed: `{}` ({}), {} profile, {} trial{} x {:g} s per direction, seed {}\n",
-             walk.name, walk.hash, referee::ProfileName(profile), o.trials,
+             walk.name, walk.hash, referee::ProfileName(config.profile), o.trials,
              o.trials == 1 ? "" : "s", o.seconds, o.seed);
-  auto trial_config = [&](double direction_deg, uint64_t seed) {
-    protocols::SpeedTrialConfig config;
-    config.profile = profile;
-    config.seed = seed;
-    config.direction_deg = direction_deg;
-    config.turn = o.turn;
-    config.hold_heading = o.hold_heading;
-    config.walk_s = o.seconds;
-    config.stand_s = o.stand_seconds;
-    return config;
-  };
-
-  if (o.hold_heading && !o.db.empty())
-    throw core::UsageError(
-        "--hold-heading with --db `{}`: speed stores keep Table 2's protocol (one command, no turn; "
-        "DESIGN 6.2) and do not record the heading mode; run --hold-heading without --db",
-        o.db);
-  if (o.hold_heading && o.turn)
-    throw core::UsageError("--hold-heading with --turn: a turn-in-place trial has no heading to hold; "
-                           "give one of them");
-  std::vector<DirectionSummary> summaries;
-  if (o.db.empty()) {
-    exec::ProgressConfig progress_config;
-    progress_config.unit = "trials";
-    exec::ProgressPrinter progress(
-        std::cerr,
-        exec::Progress(directions.size() * static_cast<size_t>(o.trials), 0,
-                       exec::ProgressPrinter::SteadyClock()(), progress_config),
-        exec::ProgressPrinter::SteadyClock(), 5.0);
-    for (size_t di = 0; di < directions.size(); ++di) {
-      DirectionSummary summary{DirectionLabel(directions[di], o.turn), directions[di], {}, ""};
-      const params::ParameterSet& set = walk.SetFor(directions[di], o.turn);
-      summary.set_name = set.meta.name;
-      for (int t = 0; t < o.trials; ++t) {
-        // Trial t of every direction shares its seed, so directions see the same start poses.
-        summary.trials.push_back(protocols::RunSpeedTrial(
-            trial_config(directions[di], league::SpeedTrialSeed(o.seed, t)), set.walk));
-        progress.Add();
-      }
-      summaries.push_back(std::move(summary));
-    }
-  } else {
-    summaries = RunStoredCampaign(o, walk, directions, profile, trial_config);
-  }
-
-  auto speeds = [&](const DirectionSummary& s) {
-    std::vector<double> v;
-    for (const auto& t : s.trials) v.push_back(o.turn ? t.turn_rate_deg_s : t.speed_m_s);
-    return v;
-  };
-  auto drifts = [](const DirectionSummary& s) {
-    std::vector<double> v;
-    for (const auto& t : s.trials) v.push_back(t.drift_m);
-    return v;
-  };
-  auto falls = [](const DirectionSummary& s) {
-    int n = 0;
-    for (const auto& t : s.trials) n += t.fell() ? 1 : 0;
-    return n;
-  };
-  auto failures = [](const DirectionSummary& s) {
-    int n = 0;
-    for (const auto& t : s.trials) n += t.physics_failure ? 1 : 0;
-    return n;
-  };
-
-  // Sideways = the mean of left and right (per trial), when both were run.
-  std::optional<DirectionSummary> sideways;
-  const DirectionSummary* left = nullptr;
-  const DirectionSummary* right = nullptr;
-  for (const auto& s : summaries) {
-    if (!o.turn && s.direction_deg == 90.0) left = &s;
-    if (!o.turn && s.direction_deg == -90.0) right = &s;
-  }
-
-  if (o.json) {
-    for (const auto& s : summaries) {
-      const auto sp = core::Summarize(speeds(s));
-      nlohmann::json j;
-      j["walk"] = walk.name;
-      j["walk_hash"] = walk.hash;
-      j["set"] = s.set_name;
-      j["profile"] = std::string(referee::ProfileName(profile));
-      j["seed"] = o.seed;
-      j["build"] = VersionString();
-      j["direction"] = s.label;
-      j["direction_deg"] = s.direction_deg;
-      j["seconds"] = o.seconds;
-      j["trials"] = s.trials.size();
-      j[o.turn ? "mean_turn_rate_deg_s" : "mean_speed_m_s"] = sp.mean;
-      j["se"] = std::isfinite(sp.se) ? nlohmann::json(sp.se) : nlohmann::json(nullptr);
-      j["mean_drift_m"] = core::Mean(drifts(s));
-      j["falls"] = falls(s);
-      j["physics_failures"] = failures(s);
-      nlohmann::json per_trial = nlohmann::json::array();
-      for (const auto& t : s.trials) {
-        per_trial.push_back({{"seed", t.seed},
-                             {"distance_m", t.distance_m},
-                             {"drift_m", t.drift_m},
-                             {"turned_deg", t.turned_deg},
-                             {"falls", t.falls},
-                             {"time_fallen_s", t.time_fallen_s},
-                             {"physics_failure", t.physics_failure}});
-      }
-      j["per_trial"] = per_trial;
-      fmt::print("{}\n", j.dump());
-    }
-    return;
-  }
-
-  const char* unit = o.turn ? "deg/s" : "m/s";
-  fmt::print("{:<12} {:>10} {:>8} {:>9} {:>7}\n", "direction", unit, "se", "drift m", "falls");
-  auto row = [&](const std::string& label, const std::vector<double>& v,
-                 const std::vector<double>& drift, int fell, size_t n) {
-    const auto sp = core::Summarize(v);
-    fmt::print("{:<12} {:>10} {:>8} {:>9} {:>7}\n", label, Cell(sp.mean, 3), Cell(sp.se, 3),
-               Cell(core::Mean(drift), 3), fmt::format("{}/{}", fell, n));
-  };
-  for (const auto& s : summaries) row(s.label, speeds(s), drifts(s), falls(s), s.trials.size());
-  if (left && right) {
-    std::vector<double> mean_lr, drift_lr;
-    const auto l = speeds(*left), r = speeds(*right);
-    const auto dl = drifts(*left), dr = drifts(*right);
-    mean_lr = core::PairMeans(l, r);
-    drift_lr = core::PairMeans(dl, dr);
-    row("sideways", mean_lr, drift_lr, falls(*left) + falls(*right),
-        left->trials.size() + right->trials.size());
-  }
-  if (walk.agent && walk.agent->sets.size() == 1) {
-    fmt::print("agent `{}` walks with its one set `{}`\n", walk.name, summaries.front().set_name);
-  } else if (walk.agent) {
-    std::vector<std::string> used;
-    for (const auto& s : summaries) used.push_back(fmt::format("{}: {}", s.label, s.set_name));
-    fmt::print("agent `{}` walked with its switching rule: {}{}\n", walk.name, core::Join(used, ", "),
-               walk.agent->switching == agent::behavior::SwitchingRule::kFinal
-                   ? " (no ball on the field, so the positioning set does not engage)"
-                   : "");
-  }
-  int total_failures = 0;
-  for (const auto& s : summaries) total_failures += failures(s);
-  fmt::print("walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trial(s) per direction, "
-             "seed {}{}\n",
-             walk.name, walk.hash, referee::ProfileName(profile), o.seconds, o.trials,
-             o.seed,
-             total_failures ? fmt::format(", {} trials ended by a physics failure", total_failures)
-                            : std::string());
+  // While a stored campaign plays, SIGINT/SIGTERM ask it to stop after the trial in flight; the
+  // second one ends the process at once (every finished trial is already committed).
+  std::optional<ScopedStopSignals> signals;
+  if (!o.db.empty())
+    signals.emplace(
+        "\nspeed: stopping after the trial in flight (finished trials are stored); Ctrl-C again "
+        "quits at once\n");
+  const auto directions = league::RunSpeedCampaign(config, walk, std::cerr);
+  signals.reset();
+  fmt::print("{}", o.json ? reports::RenderSpeedRunJson(config, walk, directions)
+                          : reports::RenderSpeedRunTable(config, walk, directions));
 }
 
 void AddSpeed(CLI::App& root) {

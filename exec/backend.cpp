@@ -52,30 +52,34 @@ std::string ResultsDir(const BackendOptions& options, const std::string& db_path
 }
 
 WorkerPoolConfig LocalPoolConfig(const RunnerConfig& config) {
-  return WorkerPoolConfig{.jobs = config.jobs,
-                          .default_deadline_s = config.default_deadline_s,
-                          .max_attempts = std::max(1, config.max_attempts),
-                          .record_problem = config.record_problem,
-                          .stop = config.stop};
+  WorkerPoolConfig c;
+  c.jobs = config.jobs;
+  c.default_deadline_s = config.default_deadline_s;
+  c.max_attempts = std::max(1, config.max_attempts);
+  c.record_problem = config.record_problem;
+  c.stop = config.stop;
+  return c;
 }
 
 SlurmPoolConfig SlurmPoolConfigFor(const BackendOptions& options, const RunnerConfig& config) {
-  return SlurmPoolConfig{.slurm = options.slurm,
-                         .results_dir = config.results_dir,
-                         .task_runner = options.task_runner,
-                         .job_name = config.job_name,
-                         .key_prefix = config.key_prefix,
-                         .default_deadline_s = config.default_deadline_s,
-                         .max_attempts = std::max(1, config.max_attempts),
-                         .record_problem = config.record_problem,
-                         .poll_interval_s = options.poll_interval_s,
-                         .lost_grace_s = options.lost_grace_s,
-                         .stop = config.stop,
-                         .status = config.status,
-                         .status_interval_s = options.status_interval_s,
-                         .ledger = config.ledger,
-                         .known = config.known,
-                         .on_submitted = config.on_submitted};
+  SlurmPoolConfig c;
+  c.slurm = options.slurm;
+  c.task_runner = options.task_runner;
+  c.poll_interval_s = options.poll_interval_s;
+  c.lost_grace_s = options.lost_grace_s;
+  c.status_interval_s = options.status_interval_s;
+  c.results_dir = config.results_dir;
+  c.job_name = config.job_name;
+  c.key_prefix = config.key_prefix;
+  c.default_deadline_s = config.default_deadline_s;
+  c.max_attempts = std::max(1, config.max_attempts);
+  c.record_problem = config.record_problem;
+  c.stop = config.stop;
+  c.status = config.status;
+  c.ledger = config.ledger;
+  c.known = config.known;
+  c.on_submitted = config.on_submitted;
+  return c;
 }
 
 std::unique_ptr<JobRunner> MakeRunner(const BackendOptions& options, const RunnerConfig& config) {

@@ -1,7 +1,9 @@
 #pragma once
-// The record a game worker (`holowalk game`) prints: one JSON object on stdout, versioned by its
-// "format" field. This is the league's only contract with the referee; it never links referee
-// internals. Unknown versions are rejected (a league never guesses at a record's meaning).
+// The record of one game, format holowalk-game/1: its writer (what `holowalk game` prints, one
+// JSON object on stdout) and its reader (what the league stores), in one place. A league reads
+// only records, never referee internals; only the writer's MakeGameRecord sees a
+// referee::GameResult. Unknown versions are rejected (a league never guesses at a record's
+// meaning).
 //
 //   {"format":"holowalk-game/1","status":"ok"|"aborted","error":null|"...",
 //    "left":{"agent":"Final","agent_hash":"<16 hex>","set_hashes":{"goToTarget":"<hex>",...}},
@@ -16,6 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "params/agent_def.h"
+#include "referee/game.h"
+
 namespace league {
 
 inline constexpr const char* kGameRecordFormat = "holowalk-game/1";
@@ -23,7 +28,8 @@ inline constexpr const char* kGameRecordFormat = "holowalk-game/1";
 struct RecordSide {
   std::string agent;
   std::string agent_hash;
-  nlohmann::json set_hashes = nlohmann::json::object();  ///< set role -> content hash
+  /// Set role -> content hash, in the agent's order of sets.
+  nlohmann::ordered_json set_hashes = nlohmann::ordered_json::object();
 };
 
 struct GameRecord {
@@ -41,8 +47,23 @@ struct GameRecord {
   double wall_s = 0.0;
   double simulated_s = 0.0;
   double real_time_factor = 0.0;
-  nlohmann::json telemetry = nlohmann::json::object();
+  nlohmann::ordered_json telemetry = nlohmann::ordered_json::object();
 };
+
+/// What the game was asked to be, for its record.
+struct GameAsked {
+  std::uint64_t seed = 0;
+  double half_seconds = 0.0;
+  std::string profile;
+  std::string build;  ///< the worker's version string
+};
+
+/// The record of a game played between two agents.
+GameRecord MakeGameRecord(const referee::GameResult& result, const params::AgentDefinition& left,
+                          const params::AgentDefinition& right, const GameAsked& asked);
+
+/// The record as one line of JSON (no newline), keys in the format's order.
+std::string FormatGameRecord(const GameRecord& record);
 
 /// Parses and checks a record. Throws core::Error (kInfrastructure) naming the problem: not
 /// JSON, an unknown format version, a missing or mistyped field. The worker then counts as
