@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -62,8 +61,6 @@ void RunLearnCommand(const LearnOptions& o) {
   config.build = VersionString();
   config.backend = BackendFrom(o.backend);
   config.stop = &ScopedStopSignals::flag();
-  if (const char* kill = std::getenv("HOLOWALK_TEST_KILL_AFTER_GENERATIONS"))
-    config.kill_after_generations = std::atoi(kill);
   // The first SIGINT/SIGTERM stops the run: the evaluations in flight are cancelled, the partial
   // generation is dropped and the same command resumes from the last committed one. A second
   // signal ends the process at once (ScopedStopSignals); committed generations stay either way.

@@ -13,17 +13,8 @@
 // "learn/candidates"), g), i); its trials derive from it (params::TrialSeed). CMA-ES draws from
 // the run seed's own stream (params/cmaes.h).
 //
-// Schema (user_version 1):
-//   learn_run(id = 1, task, task_origin, task_hash, task_text, course, course_hash, scenario,
-//             reward, weighting, policy, role, start_set, start_hash, keys, population,
-//             generations, trials, seed, profile, build, ground_truth, created_at)
-//   learn_generation(generation, cmaes_state, weights_{fw,bw,sw} (used), next_{fw,bw,sw},
-//             recorded_{fw,bw,sw}, best_fitness, mean_fitness, best_so_far_fitness,
-//             best_so_far_generation, best_so_far_values, sigma, evaluations, failed, invalid,
-//             physics, wall_s, committed_at)
-//   learn_candidate(generation, idx, seed, status, fitness, record_fitness, forward_m,
-//             backward_m, sideways_m, negative, falls, physics_failures, attempts, values,
-//             record)
+// The store (schema and reads) is params/learn_store.h's; RunLearn checks every setting (task,
+// overrides, start and fixed sets, back-end, --out) before it opens the store.
 
 #include <atomic>
 #include <cstdint>
@@ -33,7 +24,6 @@
 #include <vector>
 
 #include "exec/backend.h"
-#include "core/sqlite.h"
 #include "params/cmaes.h"
 #include "params/reward_weights.h"
 #include "params/task.h"
@@ -60,8 +50,6 @@ struct LearnConfig {
   std::vector<std::string> worker_argv;
   std::string build;  ///< version string for provenance
   const std::atomic<bool>* stop = nullptr;
-  /// Testing hook: raise SIGKILL right after committing this generation (1-based count).
-  std::optional<int> kill_after_generations;
   double progress_interval_s = 10.0;
   /// Back-end (exec/backend.h): local (the worker pool, `jobs` at once) or Slurm (each
   /// generation's evaluations as one array job; result files in the results directory, by
@@ -91,11 +79,6 @@ CmaesConfig CmaesConfigFor(const Task& task, const agent::walk::WalkParams& star
 
 /// The seed of candidate `index` of generation `generation`.
 uint64_t CandidateSeed(uint64_t run_seed, int generation, int index);
-
-/// Creates the learning store's tables in `db`, or upgrades an older store to the newest schema
-/// (the one above); a store already at it is left alone. RunLearn calls it; tests call it to
-/// write small stores without running CMA-ES.
-void CreateLearnSchema(core::Database& db);
 
 /// Runs (or resumes, or reports as finished) a learning run; progress and summaries on `log`.
 LearnSummary RunLearn(const LearnConfig& config, std::ostream& log);

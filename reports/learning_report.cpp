@@ -19,8 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "core/sqlite.h"
 #include "core/text.h"
+#include "params/learn_store.h"
 
 namespace reports {
 namespace {
@@ -28,20 +28,6 @@ namespace {
 namespace bp = boost::process;
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-bool HasTable(core::Database& db, const char* name) {
-  return db.QueryInt64("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?", name)
-             .value_or(0) > 0;
-}
-
-std::string WhatItHolds(core::Database& db) {
-  std::vector<std::string> found;
-  if (HasTable(db, "league")) found.push_back("a league (read it with `holowalk report cross`)");
-  if (HasTable(db, "speed_campaign"))
-    found.push_back("speed campaigns (read them with `holowalk report speeds`)");
-  if (found.empty()) return "no holowalk tables";
-  return core::Join(found, " and ");
-}
 
 json Number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
 
@@ -315,63 +301,28 @@ bool LearningRun::HasWeights() const {
 }
 
 LearningRun LoadLearningRun(const std::string& path) {
-  const std::string expected = fmt::format(
-      "`report learning` reads a store written by `holowalk learn --task T --db {}`", path);
-  if (!fs::exists(path)) throw core::UsageError("--db `{}`: no such file; {}", path, expected);
-  core::DatabaseOptions options;
-  options.read_only = true;
-  options.create = false;
-  core::Database db(path, options);
-  if (!HasTable(db, "learn_run") || !HasTable(db, "learn_generation")) {
-    throw core::UsageError("--db `{}` holds no learning run (no learn_run table; it holds {}); {}",
-                           path, WhatItHolds(db), expected);
-  }
+  params::LearnStore store = params::LearnStore::OpenForReading(
+      path, fmt::format("`report learning` reads a store written by `holowalk learn --task T --db {}`",
+                        path));
+  const params::LearnRunRecord stored = *store.Run();
   LearningRun run;
   run.path = path;
-  {
-    auto q = db.Prepare(
-        "SELECT task, reward, weighting, policy, COALESCE(course, ''), population, generations, "
-        "trials, seed, profile, build FROM learn_run WHERE id = 1");
-    if (!q.Step()) {
-      throw core::UsageError("--db `{}` holds no learning run (its learn_run table is empty); {}",
-                             path, expected);
-    }
-    run.task = q.ColumnText(0);
-    run.reward = q.ColumnText(1);
-    run.weighting = q.ColumnText(2);
-    run.policy = q.ColumnText(3);
-    run.course = q.ColumnText(4);
-    run.population = static_cast<int>(q.ColumnInt64(5));
-    run.generations_planned = static_cast<int>(q.ColumnInt64(6));
-    run.trials = static_cast<int>(q.ColumnInt64(7));
-    run.seed = q.ColumnUint64(8);
-    run.profile = q.ColumnText(9);
-    run.build = q.ColumnText(10);
-  }
-  auto q = db.Prepare(
-      "SELECT generation, best_fitness, mean_fitness, best_so_far_fitness, "
-      "best_so_far_generation, sigma, evaluations, failed, invalid, physics, weights_fw, "
-      "weights_bw, weights_sw, recorded_fw, recorded_bw, recorded_sw, wall_s "
-      "FROM learn_generation ORDER BY generation");
-  while (q.Step()) {
-    LearningGeneration g;
-    g.generation = static_cast<int>(q.ColumnInt64(0)) + 1;
-    g.best_fitness = q.ColumnDouble(1);
-    g.mean_fitness = q.ColumnDouble(2);
-    g.best_so_far_fitness = q.ColumnDouble(3);
-    g.best_so_far_generation = static_cast<int>(q.ColumnInt64(4)) + 1;
-    g.sigma = q.ColumnDouble(5);
-    g.evaluations = q.ColumnInt64(6);
-    g.failed = static_cast<int>(q.ColumnInt64(7));
-    g.invalid = static_cast<int>(q.ColumnInt64(8));
-    g.physics = static_cast<int>(q.ColumnInt64(9));
-    g.used = params::RewardWeights{q.ColumnDouble(10), q.ColumnDouble(11), q.ColumnDouble(12)};
-    if (!q.IsNull(13) && !q.IsNull(14) && !q.IsNull(15))
-      g.recorded =
-          params::RewardWeights{q.ColumnDouble(13), q.ColumnDouble(14), q.ColumnDouble(15)};
-    g.wall_s = q.ColumnDouble(16);
-    run.generations.push_back(g);
-  }
+  run.task = stored.task;
+  run.reward = stored.reward;
+  run.weighting = stored.weighting;
+  run.policy = stored.policy;
+  run.course = stored.course.value_or("");
+  run.population = stored.population;
+  run.generations_planned = stored.generations;
+  run.trials = stored.trials;
+  run.seed = stored.seed;
+  run.profile = stored.profile;
+  run.build = stored.build;
+  for (const auto& g : store.Generations())
+    run.generations.push_back(LearningGeneration{
+        g.generation + 1, g.best_fitness, g.mean_fitness, g.best_so_far_fitness,
+        g.best_so_far_generation + 1, g.sigma, g.evaluations, g.failed, g.invalid, g.physics,
+        g.used, g.recorded, g.wall_s});
   if (run.generations.empty()) {
     throw core::UsageError(
         "--db `{}` holds the learning run of task {} but no committed generation yet; report it "

@@ -1,19 +1,24 @@
-// `holowalk learn` (params/learn.h): checkpoints, resume after SIGKILL, finished runs, and
-// infrastructure-failure scoring. Uses the tiny test task (3.5 s course, 4 x 3).
+// `holowalk learn` (params/learn.h): checkpoints, resume after a SIGKILL from outside, finished
+// runs, and infrastructure-failure scoring. Uses the tiny test task (3.5 s course, 4 x 3).
 
 #include "params/learn.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/sqlite.h"
@@ -39,17 +44,45 @@ struct Run {
   std::string err;
 };
 
-Run Learn(const fs::path& dir, const std::string& db, const std::string& extra_env = "") {
-  const std::string command = "cd " + dir.string() + " && " + extra_env + " " + HOLOWALK_BINARY +
-                              " learn --task " + kTinyTask + " --db " + db + " --out " + db +
-                              ".toml --jobs 2 >/dev/null 2>" + db + ".err </dev/null";
-  const int raw = std::system(command.c_str());
-  Run r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  std::ifstream in(dir / (db + ".err"));
+std::string LearnCommand(const fs::path& dir, const std::string& db) {
+  return "cd " + dir.string() + " && exec " + HOLOWALK_BINARY + " learn --task " + kTinyTask +
+         " --db " + db + " --out " + db + ".toml --jobs 2 >/dev/null 2>" + db + ".err </dev/null";
+}
+
+std::string ReadWhole(const fs::path& path) {
+  std::ifstream in(path);
   std::stringstream s;
   s << in.rdbuf();
-  r.err = s.str();
+  return s.str();
+}
+
+Run Learn(const fs::path& dir, const std::string& db) {
+  const int raw = std::system(LearnCommand(dir, db).c_str());
+  Run r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.err = ReadWhole(dir / (db + ".err"));
+  return r;
+}
+
+// Starts the learn of Learn() and SIGKILLs it from outside as soon as it logs its first
+// committed generation.
+Run LearnKilledAfterFirstGeneration(const fs::path& dir, const std::string& db) {
+  const std::string command = LearnCommand(dir, db);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (ReadWhole(dir / (db + ".err")).find("learn: generation 1/") == std::string::npos &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGKILL);
+  int raw = 0;
+  ::waitpid(pid, &raw, 0);
+  Run r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.err = ReadWhole(dir / (db + ".err"));
   return r;
 }
 
@@ -106,17 +139,21 @@ TEST_CASE("an interrupted learn resumes and ends exactly as an uninterrupted one
   INFO(whole.err);
   REQUIRE(whole.status == 0);
 
-  // Killed with SIGKILL right after committing generation 1 (the testing hook raises it).
-  const Run killed = Learn(dir, "split.db", "HOLOWALK_TEST_KILL_AFTER_GENERATIONS=1");
+  // Killed from outside with SIGKILL once it has logged its first committed generation, before
+  // the run ends (the next generation takes at least four worker starts).
+  const Run killed = LearnKilledAfterFirstGeneration(dir, "split.db");
   INFO(killed.err);
   CHECK(killed.status == 128 + SIGKILL);
-  CHECK(Read(dir / "split.db").states.size() == 1);
+  const auto committed = Read(dir / "split.db").states.size();
+  CHECK(committed >= 1);
+  REQUIRE(committed < 3);
   CHECK_FALSE(fs::exists(dir / "split.db.toml"));
 
   const Run resumed = Learn(dir, "split.db");
   INFO(resumed.err);
   REQUIRE(resumed.status == 0);
-  CHECK(resumed.err.find("resuming after generation 1") != std::string::npos);
+  CHECK(resumed.err.find(fmt::format("resuming after generation {}", committed)) !=
+        std::string::npos);
 
   const Stored a = Read(dir / "whole.db");
   const Stored b = Read(dir / "split.db");

@@ -16,7 +16,7 @@
 
 #include "core/error.h"
 #include "core/sqlite.h"
-#include "params/learn.h"
+#include "params/learn_store.h"
 #include "reports/learning_report.h"
 #include "tests/app/run_command.h"
 
