@@ -48,8 +48,8 @@ void OnStopSignal(int) { g_stop.store(true); }
 
 const char* SideName(agent::Side side) { return side == agent::Side::kLeft ? "left" : "right"; }
 
-// One player's run: the client result, its falls (the agent's own fall detector on the
-// percepts) and an error, if it ended with one.
+// One player's run: the client result, its falls (upright -> fallen transitions of agent/fall.h's
+// detector on the percepts, outside BeforeKickOff) and an error, if it ended with one.
 struct PlayerRun {
   int unum = 0;
   simspark::ClientResult result;
@@ -76,7 +76,7 @@ void Validate(const ConnectOptions& o) {
 }
 
 PlayerRun RunPlayer(const simspark::ClientConfig& config, const referee::TeamSetup& team,
-                    uint64_t seed) {
+                    uint64_t seed, std::atomic<int>& joined) {
   PlayerRun run;
   run.unum = config.unum;
   const auto start = Clock::now();
@@ -86,13 +86,19 @@ PlayerRun RunPlayer(const simspark::ClientConfig& config, const referee::TeamSet
     run.result = simspark::RunClient(
         config,
         [&](agent::Side side, int unum) {
+          fmt::print(stderr, "connect: {} #{} plays {} on {}\n", config.team, unum, SideName(side),
+                     config.server.str());
+          ++joined;
           return team.make_agent(side, unum,
                                  core::DeriveSeed(seed, fmt::format("agent/{}/{}", SideName(side), unum)));
         },
         [&](const agent::Percept& percept, const agent::Action&) {
           const bool was_up = fall.state == agent::FallState::kUpright;
           fall = agent::UpdateFallDetector(fall_params, fall, percept);
-          if (was_up && fall.state != agent::FallState::kUpright) ++run.falls;
+          // Robots land from their init placement in BeforeKickOff: falls count once play began.
+          if (was_up && fall.state != agent::FallState::kUpright &&
+              percept.play_mode != agent::PlayMode::kBeforeKickOff)
+            ++run.falls;
         },
         &g_stop);
   } catch (const core::Error& e) {
@@ -120,6 +126,8 @@ void RunConnect(const ConnectOptions& o) {
 
   std::vector<PlayerRun> runs(static_cast<size_t>(o.team_size));
   std::vector<std::thread> threads;
+  std::atomic<int> joined{0};
+  std::vector<std::atomic<bool>> finished(static_cast<size_t>(o.team_size));
   const auto start = Clock::now();
   for (int i = 0; i < o.team_size; ++i) {
     simspark::ClientConfig config;
@@ -130,11 +138,19 @@ void RunConnect(const ConnectOptions& o) {
     if (o.robot_type >= 0) config.scene = {std::string(simspark::kHeteroScenePath), o.robot_type};
     config.silence_timeout_s = o.silence_s;
     config.max_cycles = o.max_seconds > 0 ? static_cast<int64_t>(o.max_seconds / 0.02) : 0;
-    threads.emplace_back([&runs, &team, config, i, seed = o.seed] {
-      runs[static_cast<size_t>(i)] = RunPlayer(config, team, seed);
+    threads.emplace_back([&runs, &team, &joined, config, i, seed = o.seed, &done = finished[static_cast<size_t>(i)]] {
+      runs[static_cast<size_t>(i)] = RunPlayer(config, team, seed, joined);
+      done.store(true);
     });
-    // SimSpark builds one robot per connection; a short gap keeps the connections in order.
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // One player at a time: SimSpark builds a robot for each connection at one default place
+    // and moves it to its init placement only after init, so robots built in the same cycle
+    // start inside each other (a real server then takes seconds per step). The next player
+    // connects once this one knows its side (or after 30 s, or when it failed).
+    const auto wait_start = Clock::now();
+    while (joined.load() < i + 1 && !finished[static_cast<size_t>(i)].load() && !g_stop.load() &&
+           std::chrono::duration<double>(Clock::now() - wait_start).count() < 30.0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
   }
   for (auto& t : threads) t.join();
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -39,7 +39,9 @@ ClientResult RunClient(const ClientConfig& config, const AgentMaker& make_agent,
   PerceptTracker tracker;
   std::unique_ptr<agent::Agent> mind;
   try {
-    c.Send(WriteScene(config.scene));
+    // In sync mode the server waits for every connected agent's (syn) before each cycle, also
+    // for one whose robot is not built yet: the scene message carries one too.
+    c.Send(WriteScene(config.scene) + (config.sync ? "(syn)" : ""));
     // The server builds the robot, then sends its first percept; init follows it.
     Parse(ReceiveOrFail(c, config, 0), c, 0);
     c.Send(WriteInit(config.unum, config.team) + (config.sync ? "(syn)" : ""));
