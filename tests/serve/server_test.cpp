@@ -5,6 +5,7 @@
 #include <future>
 #include <thread>
 
+#include "../support/transcript.h"
 #include "params/agent_def.h"
 #include "referee/speed_run.h"
 #include "simspark/agent_client.h"
@@ -208,4 +209,62 @@ TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[s
   for (const auto& s : server.slots()) ends.push_back(s->end);
   CHECK_THAT(ends[2], Catch::Contains("a third team `C`"));
   CHECK_THAT(ends[3], Catch::Contains("uniform number 1 of team `A` is taken"));
+}
+
+TEST_CASE("serve: a real agent's transcript replayed against serve is understood", "[serve]") {
+  // The client side of tests/simspark/data/agent.txt (captured against rcssserver3d 0.7.1):
+  // scene + (syn), init, then 125 replies (joint velocities, a beam to (-3, 0, 0), says,
+  // (syn)), each sent after one percept, as the real agent did.
+  std::vector<std::string> sent;
+  for (const auto& line : test_support::ReadTranscript(test_support::AgentTranscriptPath()))
+    if (line.from_client) sent.push_back(line.payload);
+  REQUIRE(sent.size() == 127);
+  serve::ServeConfig config = TestConfig(1);
+  serve::Server server(config);
+  TorsoWatch watch;
+  server.SetMonitorHook(&watch);
+  auto agent = std::async(std::launch::async, [&] {
+    std::vector<std::string> got;
+    simspark::Connection c = simspark::Connection::Open({"127.0.0.1", server.agent_port()}, 5.0);
+    try {
+      for (const std::string& m : sent) {
+        c.Send(m);
+        got.push_back(*c.Receive(10.0));
+      }
+    } catch (const core::Error&) {
+    }
+    server.Stop();
+    return got;
+  });
+  const serve::SessionResult r = server.RunSession();
+  const std::vector<std::string> got = agent.get();
+  REQUIRE(got.size() == sent.size());
+  REQUIRE(server.slots().size() == 1);
+  // Never dropped for a message: at most for closing the connection at the end.
+  const std::string end = server.slots()[0]->end;
+  CHECK((end.empty() || end.find("closed the connection") != std::string::npos));
+  CHECK(server.slots()[0]->team == "holowalk");
+  CHECK(r.agents == 1);
+  // The beam of cycle 2 (BeforeKickOff) put the robot at (-3, 0).
+  REQUIRE(watch.now_m.size() == 1);
+  CHECK(watch.now_m[0].x() == Approx(-3.0).margin(0.1));
+  CHECK(watch.now_m[0].y() == Approx(0.0).margin(0.1));
+  simspark::PerceptTracker tracker;
+  int self_heard = 0, vision = 0;
+  for (const std::string& m : got) {
+    const simspark::PerceptorMessage p = simspark::ReadPerceptors(m);
+    tracker.Complete(p);
+    CHECK(p.joints == agent::kNumJoints);
+    vision += p.percept.vision.has_value();
+    for (size_t i = 0; i < p.percept.heard.size(); ++i) {
+      if (!p.percept.heard[i].self) continue;
+      ++self_heard;
+      CHECK_THAT(p.percept.heard[i].message, Catch::StartsWith("hw1."));
+      CHECK(p.hear_teams[i] == "holowalk");
+    }
+  }
+  CHECK(tracker.unum() == 1);
+  CHECK(tracker.side() == agent::Side::kLeft);
+  CHECK(self_heard >= 15);  // (say hw1.N) every 6th of 125 cycles
+  CHECK(vision >= 35);      // every third cycle once the world runs
 }
