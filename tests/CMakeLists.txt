@@ -37,3 +37,12 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
       HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
   endforeach()
 endif()
+
+# The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
+# says how to run it); only with -DHOLOWALK_FUZZ=ON and clang.
+if(HOLOWALK_FUZZ)
+  add_executable(simspark_protocol_fuzz simspark/fuzz/protocol_fuzz.cpp)
+  target_link_libraries(simspark_protocol_fuzz PRIVATE holowalk::simspark)
+  target_link_options(simspark_protocol_fuzz PRIVATE -fsanitize=fuzzer)
+  holowalk_target_defaults(simspark_protocol_fuzz)
+endif()

@@ -6,7 +6,8 @@
 //
 //   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DHOLOWALK_FUZZ=ON
 //   cmake --build build-fuzz --target simspark_protocol_fuzz
-//   build-fuzz/tests/simspark_protocol_fuzz -max_total_time=600 tests/simspark/fuzz/corpus
+//   mkdir -p /tmp/corpus   # seeds: the payloads of tests/simspark/data/agent.txt, one a file
+//   build-fuzz/tests/simspark_protocol_fuzz -max_total_time=600 -max_len=8192 /tmp/corpus
 
 #include <cstddef>
 #include <cstdint>
