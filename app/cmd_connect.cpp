@@ -93,6 +93,13 @@ PlayerRun RunPlayer(const simspark::ClientConfig& config, const referee::TeamSet
                                  core::DeriveSeed(seed, fmt::format("agent/{}/{}", SideName(side), unum)));
         },
         [&](const agent::Percept& percept, const agent::Action&) {
+          // Progress so far, kept when the run ends with an error.
+          ++run.result.cycles;
+          run.result.side = percept.side;
+          run.result.unum = percept.unum;
+          run.result.time_s = percept.time_s;
+          run.result.game_time_s = percept.game_time_s;
+          run.result.play_mode = percept.play_mode;
           const bool was_up = fall.state == agent::FallState::kUpright;
           fall = agent::UpdateFallDetector(fall_params, fall, percept);
           // Robots land from their init placement in BeforeKickOff: falls count once play began.
@@ -111,6 +118,8 @@ PlayerRun RunPlayer(const simspark::ClientConfig& config, const referee::TeamSet
 Json PlayerJson(const PlayerRun& r) {
   return Json{{"unum", r.result.unum ? r.result.unum : r.unum},
               {"cycles", r.result.cycles},
+              {"game_time_s", r.result.game_time_s},
+              {"play_mode", std::string(agent::PlayModeName(r.result.play_mode))},
               {"falls", r.falls},
               {"skipped_messages", r.result.skipped_messages},
               {"end", r.error.empty() ? Json(r.result.end) : Json("error")},
@@ -165,9 +174,9 @@ void RunConnect(const ConnectOptions& o) {
     if (!r.error.empty()) {
       ++failed;
       fmt::print(stderr, "connect: {} #{}: {}\n", o.team, r.unum, r.error);
-    } else if (!last || r.result.cycles > last->cycles) {
-      last = &r.result;
     }
+    // The furthest player tells where the game got to (a failed one too: its progress is kept).
+    if (r.result.cycles > 0 && (!last || r.result.cycles > last->cycles)) last = &r.result;
   }
   Json out;
   out["format"] = "holowalk-connect/1";
