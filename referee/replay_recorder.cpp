@@ -6,7 +6,7 @@
 #include "agent/set_role_reporter.h"
 #include "core/error.h"
 #include "referee/game.h"
-#include "referee/speed_run.h"
+#include "referee/world.h"
 
 namespace referee {
 
@@ -124,7 +124,7 @@ void ReplayRecorder::Observe(const Simulation& sim, const RulesAdapter* rules) {
                                 m.player.unum, Name(MoveReasonName(m.reason))});
   for (int i = 0; i < sim.num_robots(); ++i) {
     const RobotReadings& r = world.Readings(RobotId{i});
-    const bool now = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
+    const bool now = IsFallen(r);
     if (now != fallen_[static_cast<size_t>(i)])
       replay_.events.push_back({t, sim.status().game_time_s, now ? "fall" : "get_up", r.side,
                                 r.unum, ""});

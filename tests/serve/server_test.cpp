@@ -7,7 +7,7 @@
 
 #include "../support/transcript.h"
 #include "params/agent_def.h"
-#include "referee/speed_run.h"
+#include "referee/world.h"
 #include "simspark/agent_client.h"
 #include "simspark/effectors.h"
 #include "simspark/perceptors.h"
