@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include <fmt/format.h>
@@ -15,6 +16,7 @@
 #include "app/commands.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
+#include "serve/monitor_port.h"
 #include "serve/server.h"
 
 namespace app {
@@ -34,6 +36,8 @@ struct ServeOptions {
   int sessions = 0;
   bool no_rules = false;
   double max_seconds = 0.0;
+  bool ground_truth = false;
+  std::string field = "2011";
 };
 
 std::atomic<bool> g_stop{false};
@@ -67,14 +71,24 @@ void RunServe(const ServeOptions& o) {
   config.seed = o.seed;
   config.use_rules = !o.no_rules;
   if (o.no_rules) config.initial_play_mode = agent::PlayMode::kPlayOn;
+  config.ground_truth = o.ground_truth;
+  config.field = referee::FieldByName(o.field);
   config.max_cycles = o.max_seconds > 0 ? static_cast<int64_t>(o.max_seconds / 0.02) : 0;
   serve::Server server(config);
+  // The monitor port binds before the first session: trainers connect at start-up.
+  std::unique_ptr<serve::MonitorPort> monitor;
+  if (o.monitor_port > 0) {
+    monitor = std::make_unique<serve::MonitorPort>(static_cast<uint16_t>(o.monitor_port),
+                                                   config.bind_host);
+    server.SetMonitorHook(monitor.get());
+  }
   g_server = &server;
   ScopedStopSignals signals(g_stop, OnStopSignal);
-  fmt::print(stderr, "serve: agent port {} ({} profile, {} mode, {} agent{} a session); monitor "
-                     "port {}: not served by this build\n",
+  fmt::print(stderr, "serve: agent port {} ({} profile, {} mode, {} agent{} a session); {}\n",
              server.agent_port(), o.profile, config.sync ? "sync" : "real-time", o.agents,
-             o.agents == 1 ? "" : "s", o.monitor_port);
+             o.agents == 1 ? "" : "s",
+             monitor ? fmt::format("monitor/trainer port {}", monitor->port())
+                     : std::string("no monitor port"));
   for (int n = 1; o.sessions == 0 || n <= o.sessions; ++n) {
     const serve::SessionResult r = server.RunSession();
     if (r.agents > 0) {
@@ -107,7 +121,9 @@ void AddServe(CLI::App& root) {
   auto* cmd = root.add_subcommand("serve", "Run holowalk's world as a SimSpark server (agent port)");
   cmd->add_option("--profile", options.profile, "Physics profile: faithful or fast")->capture_default_str();
   cmd->add_option("--port", options.port, "Agent port (0: any free port)")->capture_default_str();
-  cmd->add_option("--monitor-port", options.monitor_port, "Monitor/trainer port")->capture_default_str();
+  cmd->add_option("--monitor-port", options.monitor_port,
+                  "Monitor/trainer port (trainer commands in, the monitor stream out; 0: none)")
+      ->capture_default_str();
   cmd->add_option("--agents", options.agents, "Agents a session waits for before the world starts (1..22)")
       ->capture_default_str();
   cmd->add_option("--lobby-timeout", options.lobby_timeout_s,
@@ -122,6 +138,12 @@ void AddServe(CLI::App& root) {
   cmd->add_flag("--no-rules", options.no_rules, "No referee: PlayOn, the clock runs (walk tests)");
   cmd->add_option("--max-seconds", options.max_seconds, "End a session after this much simulated time (0: no limit)")
       ->capture_default_str();
+  cmd->add_option("--field", options.field,
+                  "Field: 2011 (21 x 14 m) or 2012 (30 x 20 m, rcssserver3d 0.6.6 on)")
+      ->capture_default_str();
+  cmd->add_flag("--ground-truth", options.ground_truth,
+                "Ground truth in vision ((mypos) (myorien) (ballpos), as rcssserver3d with "
+                "setSenseMyPos/MyOrien/BallPos on: UT Austin Villa's optimisation set-up)");
   cmd->callback([] { RunServe(options); });
 }
 

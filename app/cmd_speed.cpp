@@ -8,9 +8,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@
 
 #include "agent/behavior/set_switching.h"
 #include "app/commands.h"
+#include "app/server_speed.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -30,6 +33,7 @@
 #include "params/agent_def.h"
 #include "params/parameter_set.h"
 #include "referee/speed_run.h"
+#include "simspark/net.h"
 
 namespace app {
 namespace {
@@ -47,7 +51,14 @@ struct SpeedOptions {
   std::string profile = "fast";
   bool json = false;
   std::string db;  ///< empty: no store
+  std::string server;          ///< HOST[:PORT] of a SimSpark server's agent port; empty: the world
+  uint16_t monitor_port = 3200;  ///< its monitor/trainer port (same host)
+  std::string server_version;  ///< what the server is (the campaign's profile is "server VERSION")
 };
+
+/// One trial, in holowalk's world or in a SimSpark server.
+using TrialRunner = std::function<referee::SpeedTrialResult(const referee::SpeedTrialConfig&,
+                                                            const agent::walk::WalkParams&)>;
 
 // A direction word or number of degrees.
 double ParseDirection(const std::string& text) {
@@ -191,8 +202,9 @@ extern "C" void OnSpeedStopSignal(int) {
 template <typename TrialConfig>
 std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Walk& walk,
                                                 const std::vector<double>& directions,
-                                                referee::PhysicsProfileKind profile,
-                                                const TrialConfig& trial_config) {
+                                                const std::string& profile_label,
+                                                const TrialConfig& trial_config,
+                                                const TrialRunner& run_trial) {
   league::SpeedCampaignConfig campaign_config;
   campaign_config.walk = walk.name;
   campaign_config.walk_kind = walk.agent ? "agent" : "set";
@@ -200,7 +212,7 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
   campaign_config.walk_source = o.walk;
   campaign_config.switching =
       walk.agent ? std::string(agent::behavior::SwitchingRuleName(walk.agent->switching)) : "";
-  campaign_config.profile = std::string(referee::ProfileName(profile));
+  campaign_config.profile = profile_label;
   campaign_config.seed = o.seed;
   campaign_config.seconds = o.seconds;
   campaign_config.stand_seconds = o.stand_seconds;
@@ -241,8 +253,8 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
     summary = league::PlayMissingSpeedTrials(
         store, trials,
         [&](const league::SpeedTrial& t) {
-          return referee::RunSpeedTrial(trial_config(t.plan.direction_deg, t.plan.seed),
-                                        set_of_direction.at(t.plan.direction)->walk);
+          return run_trial(trial_config(t.plan.direction_deg, t.plan.seed),
+                           set_of_direction.at(t.plan.direction)->walk);
         },
         play, std::cerr);
   }
@@ -269,12 +281,34 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
   return summaries;
 }
 
+// The profile a server's campaign is stored under: "server VERSION".
+std::string ServerProfileLabel(const SpeedOptions& o) {
+  if (o.server_version.empty() && !o.db.empty())
+    throw core::UsageError(
+        "--server with --db needs --server-version (e.g. rcssserver3d-0.7.0): the server does not "
+        "say what it is, and its campaign is stored under `server VERSION`");
+  if (o.profile != "fast")
+    throw core::UsageError("--profile {} with --server: the server simulates with its own physics; "
+                           "leave --profile out",
+                           o.profile);
+  const std::string version = o.server_version.empty() ? "unknown" : o.server_version;
+  for (const char c : version)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_')
+      throw core::UsageError("--server-version `{}` must be one word of letters, digits, '.', '-' "
+                             "and '_' (e.g. rcssserver3d-0.7.0)",
+                             version);
+  return "server " + version;
+}
+
 void RunSpeed(const SpeedOptions& o) {
   if (o.trials < 1) throw core::UsageError("--trials {} must be at least 1", o.trials);
   if (!(o.seconds > 0)) throw core::UsageError("--seconds {} must be positive", o.seconds);
   if (!(o.stand_seconds >= 0))
     throw core::UsageError("--stand-seconds {} must not be negative", o.stand_seconds);
   const auto profile = referee::ProfileByName(o.profile);
+  // A SimSpark server plays by its own physics; its campaigns are marked with its version.
+  const std::string profile_label =
+      o.server.empty() ? std::string(referee::ProfileName(profile)) : ServerProfileLabel(o);
   const Walk walk = LoadWalk(o.walk);
 
   std::vector<double> directions;
@@ -290,7 +324,7 @@ void RunSpeed(const SpeedOptions& o) {
   }
 
   fmt::print(stderr, "speed: `{}` ({}), {} profile, {} trial{} x {:g} s per direction, seed {}\n",
-             walk.name, walk.hash, referee::ProfileName(profile), o.trials,
+             walk.name, walk.hash, profile_label, o.trials,
              o.trials == 1 ? "" : "s", o.seconds, o.seed);
   auto trial_config = [&](double direction_deg, uint64_t seed) {
     referee::SpeedTrialConfig config;
@@ -312,6 +346,18 @@ void RunSpeed(const SpeedOptions& o) {
   if (o.hold_heading && o.turn)
     throw core::UsageError("--hold-heading with --turn: a turn-in-place trial has no heading to hold; "
                            "give one of them");
+  std::unique_ptr<ServerSpeedSession> session;
+  TrialRunner run_trial = referee::RunSpeedTrial;
+  if (!o.server.empty()) {
+    ServerSpeedConfig server_config;
+    server_config.agent_port = simspark::ParseEndpoint(o.server, 3100, "--server");
+    server_config.monitor_port = {server_config.agent_port.host, o.monitor_port};
+    session = std::make_unique<ServerSpeedSession>(server_config);
+    fmt::print(stderr, "speed: SimSpark server {}\n", session->ServerDescription());
+    run_trial = [&session](const referee::SpeedTrialConfig& c, const agent::walk::WalkParams& w) {
+      return session->RunTrial(c, w);
+    };
+  }
   std::vector<DirectionSummary> summaries;
   if (o.db.empty()) {
     core::ProgressConfig progress_config;
@@ -327,14 +373,14 @@ void RunSpeed(const SpeedOptions& o) {
       summary.set_name = set.meta.name;
       for (int t = 0; t < o.trials; ++t) {
         // Trial t of every direction shares its seed, so directions see the same start poses.
-        summary.trials.push_back(referee::RunSpeedTrial(
+        summary.trials.push_back(run_trial(
             trial_config(directions[di], league::SpeedTrialSeed(o.seed, t)), set.walk));
         progress.Add();
       }
       summaries.push_back(std::move(summary));
     }
   } else {
-    summaries = RunStoredCampaign(o, walk, directions, profile, trial_config);
+    summaries = RunStoredCampaign(o, walk, directions, profile_label, trial_config, run_trial);
   }
 
   auto speeds = [&](const DirectionSummary& s) {
@@ -374,7 +420,7 @@ void RunSpeed(const SpeedOptions& o) {
       j["walk"] = walk.name;
       j["walk_hash"] = walk.hash;
       j["set"] = s.set_name;
-      j["profile"] = std::string(referee::ProfileName(profile));
+      j["profile"] = profile_label;
       j["seed"] = o.seed;
       j["build"] = VersionString();
       j["direction"] = s.label;
@@ -434,7 +480,7 @@ void RunSpeed(const SpeedOptions& o) {
   for (const auto& s : summaries) total_failures += failures(s);
   fmt::print("walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trial(s) per direction, "
              "seed {}{}\n",
-             walk.name, walk.hash, referee::ProfileName(profile), o.seconds, o.trials,
+             walk.name, walk.hash, profile_label, o.seconds, o.trials,
              o.seed,
              total_failures ? fmt::format(", {} trials ended by a physics failure", total_failures)
                             : std::string());
@@ -464,6 +510,16 @@ void AddSpeed(CLI::App& root) {
   cmd->add_option("--db", options->db,
                   "Store every trial in this SQLite file (planned before play; the same command "
                   "again plays only the missing trials; read it with `holowalk report speeds`)");
+  cmd->add_option("--server", options->server,
+                  "Run the trials in a SimSpark server (rcssserver3d in sync mode, or holowalk "
+                  "serve): HOST[:PORT] of its agent port (default port 3100); the robot is placed "
+                  "and its true pose read through the monitor port");
+  cmd->add_option("--monitor-port", options->monitor_port,
+                  "The server's monitor/trainer port, on the --server host")
+      ->capture_default_str();
+  cmd->add_option("--server-version", options->server_version,
+                  "What the --server is, one word (e.g. rcssserver3d-0.7.0); the campaign's "
+                  "profile becomes `server VERSION` (required with --server and --db)");
   cmd->callback([options] { RunSpeed(*options); });
 }
 

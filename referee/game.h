@@ -62,6 +62,9 @@ class RulesAdapter : public RulesHook {
   bool AllowBeam(const World& world, const GameStatus& status, RobotId robot) const override;
 
   const GameState& state() const { return state_; }
+  /// For a trainer (holowalk serve's monitor port): play mode, game clock and score as SimSpark's
+  /// trainer commands set them; the rules go on from the changed state at the next step.
+  GameState& mutable_state() { return state_; }
   const RulesConfig& config() const { return config_; }
   const RulesTally& tally() const { return tally_; }
   const std::vector<GoalRecord>& goals() const { return goals_; }

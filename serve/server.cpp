@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <thread>
 
 #include <fmt/format.h>
@@ -178,6 +180,7 @@ void Server::BuildWorld() {
   sim_config.profile = config_.profile;
   sim_config.seed = config_.seed;
   sim_config.protocol = referee::SimulationProtocol::kGame;
+  sim_config.field = config_.field;
   sim_config.initial_status.play_mode = config_.initial_play_mode;
   sim_ = std::make_unique<referee::Simulation>(sim_config);
   if (config_.use_rules) {
@@ -211,6 +214,24 @@ std::vector<std::string> Server::HearTeams(const AgentSlot& listener, const agen
   return teams;
 }
 
+simspark::PerceptorExtras::SeeTruth Server::SeeTruthOf(referee::RobotId robot,
+                                                      agent::Side side) const {
+  // In the agent's team frame: the right team's is turned by 180 deg (SoccerBase::FlipView).
+  const double flip = side == agent::Side::kLeft ? 1.0 : -1.0;
+  const auto team_frame = [flip](Eigen::Vector3d v) {
+    v.x() *= flip;
+    v.y() *= flip;
+    return v;
+  };
+  const referee::RobotReadings& r = sim_->world().Readings(robot);
+  const Eigen::Vector3d facing = team_frame(r.head_pose.linear() * Eigen::Vector3d::UnitY());
+  simspark::PerceptorExtras::SeeTruth t;
+  t.my_pos_m = team_frame(r.head_pose.translation());
+  t.my_orien_deg = std::atan2(facing.y(), facing.x()) * 180.0 / std::numbers::pi;
+  t.ball_pos_m = team_frame(sim_->world().Ball().position_m);
+  return t;
+}
+
 void Server::SendPercepts() {
   const int score_left = rules_ ? rules_->state().score_left : 0;
   const int score_right = rules_ ? rules_->state().score_right : 0;
@@ -222,6 +243,7 @@ void Server::SendPercepts() {
     extras.score_left = score_left;
     extras.score_right = score_right;
     if (config_.style.label_hear) extras.hear_teams = HearTeams(*s, p);
+    if (config_.ground_truth && p.vision) extras.see_truth = SeeTruthOf(*s->robot, s->side);
     try {
       s->connection.Send(simspark::WritePerceptors(p, config_.style, extras));
       s->announced = true;

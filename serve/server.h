@@ -69,6 +69,13 @@ struct ServeConfig {
   simspark::PerceptorStyle style{/*label_hear=*/true, /*score=*/true};  ///< rcssserver3d 0.7.0
   int64_t max_cycles = 0;                 ///< 0: until GameOver or every agent left
   double silence_timeout_s = 30.0;        ///< sync mode: an agent silent this long is dropped
+  /// Ground truth in every vision message ((mypos) (myorien) (ballpos), as rcssserver3d with
+  /// naoneckhead.rsg's setSenseMyPos/MyOrien/BallPos true: the set-up UT Austin Villa's
+  /// optimisation agents need).
+  bool ground_truth = false;
+  /// The field (2011: 21 x 14 m; 2012: 30 x 20 m, the size of rcssserver3d 0.6.6 on, which
+  /// agents written for later servers, UT Austin Villa's included, expect).
+  referee::FieldModel field = referee::Field2011();
 };
 
 /// One agent connection of a session.
@@ -152,6 +159,7 @@ class Server {
   void Drop(AgentSlot& slot, const std::string& why);
   bool AnyAgentLeft() const;
   std::vector<std::string> HearTeams(const AgentSlot& listener, const agent::Percept& p) const;
+  simspark::PerceptorExtras::SeeTruth SeeTruthOf(referee::RobotId robot, agent::Side side) const;
 
   ServeConfig config_;
   simspark::Listener listener_;

@@ -264,7 +264,8 @@ void WritePol(SexpWriter& w, const agent::Polar& p) {
   w.Open("pol").Float(p.distance_m).Float(p.horizontal_deg).Float(p.vertical_deg).Close();
 }
 
-void WriteVision(SexpWriter& w, const agent::Vision& v) {
+void WriteVision(SexpWriter& w, const agent::Vision& v,
+                 const std::optional<PerceptorExtras::SeeTruth>& truth) {
   w.Open("See");
   for (int i = 0; i < agent::kNumLandmarks; ++i) {
     const auto& l = v.landmarks[static_cast<size_t>(i)];
@@ -294,6 +295,14 @@ void WriteVision(SexpWriter& w, const agent::Vision& v) {
     WritePol(w, l.begin);
     WritePol(w, l.end);
     w.Close();
+  }
+  if (truth) {
+    const auto vec = [&w](std::string_view name, const Eigen::Vector3d& x) {
+      w.Open(name).Float(x.x()).Float(x.y()).Float(x.z()).Close();
+    };
+    vec("mypos", truth->my_pos_m);
+    w.Open("myorien").Float(truth->my_orien_deg).Close();
+    vec("ballpos", truth->ball_pos_m);
   }
   w.Close();
 }
@@ -355,7 +364,7 @@ std::string WritePerceptors(const agent::Percept& p, const PerceptorStyle& style
   }
   WriteFoot(w, "lf", p.left_foot);
   WriteFoot(w, "rf", p.right_foot);
-  if (p.vision) WriteVision(w, *p.vision);
+  if (p.vision) WriteVision(w, *p.vision, extras.see_truth);
   for (size_t i = 0; i < p.heard.size(); ++i) {
     const agent::HeardMessage& h = p.heard[i];
     w.Open("hear");

@@ -81,6 +81,16 @@ struct PerceptorExtras {
   int score_right = 0;
   /// Team label per heard message (PerceptorStyle::label_hear); missing entries write "unknown".
   std::vector<std::string> hear_teams;
+  /// Ground truth in vision messages, as rcssserver3d writes it with setSenseMyPos,
+  /// setSenseMyOrien and setSenseBallPos on (UT Austin Villa's optimisation set-up): appended to
+  /// See as (mypos x y z) (myorien DEG) (ballpos x y z), in the agent's team frame (the right
+  /// team's mirrored), mypos the head centre, myorien the head's facing (0 = +x).
+  struct SeeTruth {
+    Eigen::Vector3d my_pos_m = Eigen::Vector3d::Zero();
+    double my_orien_deg = 0.0;
+    Eigen::Vector3d ball_pos_m = Eigen::Vector3d::Zero();
+  };
+  std::optional<SeeTruth> see_truth;
 };
 
 /// A perceptor message as SimSpark writes it: numbers fixed-point with 2 decimals through float,

@@ -37,3 +37,10 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
       HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
   endforeach()
 endif()
+
+# The real-server test runs `holowalk speed --server` (simspark tests do not otherwise need the
+# executable) and scripts/simspark-local.
+if(TARGET simspark_real_server_test)
+  add_dependencies(simspark_real_server_test holowalk)
+  target_link_libraries(simspark_real_server_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
