@@ -44,3 +44,12 @@ if(TARGET simspark_real_server_test)
   add_dependencies(simspark_real_server_test holowalk)
   target_link_libraries(simspark_real_server_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
+
+# The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
+# says how to run it); only with -DHOLOWALK_FUZZ=ON and clang.
+if(HOLOWALK_FUZZ)
+  add_executable(simspark_protocol_fuzz simspark/fuzz/protocol_fuzz.cpp)
+  target_link_libraries(simspark_protocol_fuzz PRIVATE holowalk::simspark)
+  target_link_options(simspark_protocol_fuzz PRIVATE -fsanitize=fuzzer)
+  holowalk_target_defaults(simspark_protocol_fuzz)
+endif()
