@@ -194,3 +194,29 @@ TEST_CASE("holowalk speed --server walks UT Austin Villa's released set forward 
   CHECK(j["per_trial"][0]["distance_m"].get<double>() < 4.0);
   CHECK(std::abs(j["per_trial"][0]["drift_m"].get<double>()) < 1.0);
 }
+
+TEST_CASE("holowalk speed --server: usage errors before any connection") {
+  auto run = [](const std::string& args) {
+    fs::path out = fs::temp_directory_path() / ("holowalk-usage-" + std::to_string(::getpid()));
+    const int status = Run(std::string(HOLOWALK_BINARY) + " speed --walk " + HOLOWALK_SOURCE_DIR +
+                           "/params/sets/utaustinvilla-pos-t0.toml " + args + " >/dev/null 2>" +
+                           out.string());
+    const std::string err = ReadAll(out);
+    fs::remove(out);
+    return std::make_pair(status, err);
+  };
+  // Port 1: nothing listens there, so reaching the connection would be a runtime error (1).
+  auto [status, err] = run("--server localhost:1 --db /tmp/holowalk-never.db");
+  CHECK(status == 2);
+  CHECK_THAT(err, Catch::Contains("--server with --db needs --server-version"));
+  std::tie(status, err) = run("--server localhost:1 --profile faithful");
+  CHECK(status == 2);
+  CHECK_THAT(err, Catch::Contains("--profile faithful with --server"));
+  std::tie(status, err) = run("--server localhost:1 --server-version 'rcss 0.7'");
+  CHECK(status == 2);
+  CHECK_THAT(err, Catch::Contains("must be one word"));
+  std::tie(status, err) = run("--server localhost:1 --monitor-port 1 --server-version rcssserver3d-0.7.1");
+  CHECK(status == 1);
+  CHECK_THAT(err, Catch::Contains("localhost:1"));
+  CHECK(!fs::exists("/tmp/holowalk-never.db"));
+}
