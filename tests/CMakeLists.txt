@@ -41,6 +41,13 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
   endforeach()
 endif()
 
+# The real-server test runs `holowalk speed --server` (simspark tests do not otherwise need the
+# executable) and scripts/simspark-local.
+if(TARGET simspark_real_server_test)
+  add_dependencies(simspark_real_server_test holowalk)
+  target_link_libraries(simspark_real_server_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+
 # The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
 # says how to run it); only with -DHOLOWALK_FUZZ=ON and clang.
 if(HOLOWALK_FUZZ)
