@@ -16,5 +16,5 @@ add_custom_target(holowalk_version ALL
   VERBATIM)
 add_executable(holowalk ${app_sources} ${holowalk_version_cpp})
 add_dependencies(holowalk holowalk_version)
-target_link_libraries(holowalk PRIVATE holowalk::reports CLI11::CLI11)
+target_link_libraries(holowalk PRIVATE holowalk::reports holowalk::simspark CLI11::CLI11)
 holowalk_target_defaults(holowalk)

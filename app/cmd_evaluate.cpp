@@ -8,12 +8,15 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/commands.h"
+#include "app/replay_support.h"
 #include "core/error.h"
 #include "params/evaluation.h"
+#include "referee/replay_recorder.h"
 
 namespace app {
 namespace {
@@ -21,6 +24,7 @@ namespace {
 struct EvaluateOptions {
   std::string job_file;
   bool pretty = false;
+  ReplayOutput replay;
 };
 
 void RunEvaluate(const EvaluateOptions& o) {
@@ -39,7 +43,26 @@ void RunEvaluate(const EvaluateOptions& o) {
     throw core::UsageError("the evaluation job on stdin is not JSON: {}", e.what());
   }
   const auto job = params::JobFromJson(json);
-  const auto record = params::Evaluate(job);
+  CheckReplayOutput(o.replay);
+  std::optional<referee::ReplayRecorder> recorder;
+  params::RunObserverFactory observe;
+  if (!o.replay.path.empty()) {
+    recorder.emplace(o.replay.hz, "course");
+    observe = [&](const std::string& run) {
+      recorder->StartRun(run);
+      return [&](const referee::Simulation& sim) { recorder->Observe(sim, nullptr); };
+    };
+  }
+  const auto record = params::Evaluate(job, observe);
+  if (recorder) {
+    referee::Replay r = recorder->Take();
+    for (auto& robot : r.robots) robot.agent = job.task;
+    r.title = fmt::format("task {} (seed {})", job.task, job.seed);
+    r.info = {{"task", job.task}, {"task_hash", job.task_hash}, {"seed", job.seed},
+              {"profile", std::string(referee::ProfileName(job.profile))},
+              {"build", VersionString()}, {"record", params::RecordToJson(record)}};
+    WriteReplayOutput(o.replay, r);
+  }
   const auto out = params::RecordToJson(record);
   std::cout << (o.pretty ? out.dump(2) : out.dump()) << "\n";
   std::cout.flush();
@@ -52,6 +75,9 @@ void AddEvaluate(CLI::App& root) {
       "Learning worker: read one evaluation job (JSON) on stdin, print one record (JSON)");
   cmd->add_option("--job", options.job_file, "Read the job from this file instead of stdin");
   cmd->add_flag("--pretty", options.pretty, "Indent the record");
+  cmd->add_option("--replay", options.replay.path,
+                  "Also record the job's runs (one after another) to this replay file");
+  AddReplayFlags(cmd, options.replay, /*formats=*/false);
   cmd->callback([] { RunEvaluate(options); });
 }
 

@@ -3,7 +3,6 @@
 // on stderr; exit 0 also when a physics failure aborted the game ("status":"aborted").
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -124,12 +123,13 @@ void RunGameCommand(const GameOptions& o) {
              referee::ProfileName(profile), o.half_seconds, r.aborted ? "ABORTED" : "ok", r.wall_s,
              r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0, r.aborted ? ": " + r.error : "");
   if (o.replay.path.empty()) return;
-  const auto start = std::chrono::steady_clock::now();
-  WriteReplayOutput(o.replay, game.replay);
-  const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print(stderr, "replay: recording {:.3f} s in the game loop + {:.3f} s writing = {:.2f}% of the "
-             "game's {:.1f} s wall time\n", game.recording_wall_s, write_s,
-             100.0 * (game.recording_wall_s + write_s) / std::max(1e-9, r.wall_s), r.wall_s);
+  const double write_cpu_s = WriteReplayOutput(o.replay, game.replay);
+  fmt::print(stderr,
+             "replay: recording {:.3f} s in the game loop + {:.3f} s writing = {:.2f}% of the game's "
+             "{:.1f} s processor time ({:.1f} s wall)\n",
+             game.recording_cpu_s, write_cpu_s,
+             100.0 * (game.recording_cpu_s + write_cpu_s) / std::max(1e-9, game.game_cpu_s),
+             game.game_cpu_s, r.wall_s);
 }
 
 void AddGame(CLI::App& root) {

@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -27,6 +28,7 @@
 #include "core/stats.h"
 #include "core/text.h"
 #include "league/speed_store.h"
+#include "app/replay_support.h"
 #include "params/agent_def.h"
 #include "params/parameter_set.h"
 #include "referee/speed_run.h"
@@ -47,6 +49,7 @@ struct SpeedOptions {
   std::string profile = "fast";
   bool json = false;
   std::string db;  ///< empty: no store
+  ReplayOutput replay;  ///< replay.path: a folder, one replay per trial
 };
 
 // A direction word or number of degrees.
@@ -275,6 +278,10 @@ void RunSpeed(const SpeedOptions& o) {
   if (!(o.stand_seconds >= 0))
     throw core::UsageError("--stand-seconds {} must not be negative", o.stand_seconds);
   const auto profile = referee::ProfileByName(o.profile);
+  CheckReplayOutput(o.replay);
+  if (!o.replay.path.empty() && !std::filesystem::is_directory(o.replay.path))
+    throw core::UsageError("--replay {}: not a folder (one replay per trial is written there)",
+                           o.replay.path);
   const Walk walk = LoadWalk(o.walk);
 
   std::vector<double> directions;
@@ -301,6 +308,21 @@ void RunSpeed(const SpeedOptions& o) {
     config.hold_heading = o.hold_heading;
     config.walk_s = o.seconds;
     config.stand_s = o.stand_seconds;
+    if (!o.replay.path.empty()) {
+      const params::ParameterSet& set = walk.SetFor(direction_deg, o.turn);
+      const std::string label = DirectionLabel(direction_deg, o.turn);
+      ReplayOutput out = o.replay;
+      out.path = (std::filesystem::path(o.replay.path) /
+                  fmt::format("{}-{}-seed{}.hwr", set.meta.name, label, seed)).string();
+      const auto cycles = std::llround(config.stand_s / 0.02) + std::llround(config.walk_s / 0.02);
+      config.observer = RecordRunTo(
+          out, "speed", cycles, set.meta.name,
+          {{"walk", walk.name}, {"set", set.meta.name}, {"set_hash", set.content_hash},
+           {"direction", label}, {"direction_deg", direction_deg}, {"seed", seed},
+           {"profile", std::string(referee::ProfileName(profile))}, {"stand_s", config.stand_s},
+           {"walk_s", config.walk_s}},
+          fmt::format("{} {} (seed {}, {:g} s)", set.meta.name, label, seed, config.walk_s));
+    }
     return config;
   };
 
@@ -464,6 +486,10 @@ void AddSpeed(CLI::App& root) {
   cmd->add_option("--db", options->db,
                   "Store every trial in this SQLite file (planned before play; the same command "
                   "again plays only the missing trials; read it with `holowalk report speeds`)");
+  cmd->add_option("--replay", options->replay.path,
+                  "Record every trial played to this folder (WALK-DIRECTION-seedN.hwr; "
+                  "holowalk view FILE draws one)");
+  AddReplayFlags(cmd, options->replay, /*formats=*/false);
   cmd->callback([options] { RunSpeed(*options); });
 }
 

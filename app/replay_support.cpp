@@ -1,11 +1,14 @@
 #include "app/replay_support.h"
 
+#include <time.h>
+
 #include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "agent/behavior/set_switching.h"
+#include "agent/body_pose.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "referee/replay_recorder.h"
@@ -45,13 +48,76 @@ void CheckReplayOutput(const ReplayOutput& out) {
     throw core::UsageError("replay output {}: folder {} does not exist", out.path, parent.string());
 }
 
-void WriteReplayOutput(const ReplayOutput& out, const referee::Replay& replay) {
-  if (out.format == "roboviz")
-    throw core::UsageError("--format roboviz: the SimSpark monitor log writer is not in this build");
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double WriteReplayOutput(const ReplayOutput& out, const referee::Replay& replay) {
+  const double start = ProcessCpuSeconds();
+  if (out.format == "roboviz") {
+    const std::string log = simspark::WriteMonitorLog(MonitorLogFromReplay(replay));
+    const std::string tmp = out.path + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw core::UsageError("replay output {}: cannot be written", out.path);
+    const bool ok = std::fwrite(log.data(), 1, log.size(), f) == log.size();
+    if (std::fclose(f) != 0 || !ok) throw core::RuntimeError("replay output {}: writing failed", out.path);
+    std::filesystem::rename(tmp, out.path);
+    fmt::print(stderr, "replay: {} ({} frames, SimSpark monitor log for RoboViz, {:.2f} MB)\n",
+               out.path, replay.frames.size(), static_cast<double>(log.size()) / 1e6);
+    return ProcessCpuSeconds() - start;
+  }
   referee::WriteReplayFile(out.path, replay);
   fmt::print(stderr, "replay: {} ({} frames at {:g} Hz, {} events, {:.2f} MB)\n", out.path,
              replay.frames.size(), replay.hz, replay.events.size(),
              static_cast<double>(std::filesystem::file_size(out.path)) / 1e6);
+  return ProcessCpuSeconds() - start;
+}
+
+simspark::MonitorLog MonitorLogFromReplay(const referee::Replay& replay) {
+  simspark::MonitorLog log;
+  log.field = replay.field;
+  log.ball_radius_m = replay.ball_radius_m;
+  log.half_time_s = replay.info.value("half_seconds", 300.0);
+  for (const auto& r : replay.robots)
+    (r.side == agent::Side::kLeft ? log.team_left : log.team_right) = r.team;
+  size_t e = 0;
+  int half = 1;
+  for (const referee::ReplayFrame& f : replay.frames) {
+    for (; e < replay.events.size() && replay.events[e].time_s <= f.time_s + 1e-9; ++e)
+      if (replay.events[e].kind == "half_time") half = 2;
+    simspark::MonitorFrame m;
+    m.time_s = f.time_s;
+    m.game_time_s = f.game_time_s;
+    m.play_mode = f.play_mode;
+    m.half = half;
+    m.score_left = f.score_left;
+    m.score_right = f.score_right;
+    m.ball_m = f.ball_m;
+    for (size_t i = 0; i < f.robots.size(); ++i)
+      m.robots.push_back({replay.robots[i].side, replay.robots[i].unum,
+                          agent::BodyPoses(f.robots[i].TorsoPose(), f.robots[i].joint_rad)});
+    log.frames.push_back(std::move(m));
+  }
+  return log;
+}
+
+std::function<void(const referee::Simulation&)> RecordRunTo(ReplayOutput out, std::string kind,
+                                                            int64_t total_cycles, std::string agent,
+                                                            Json info, std::string title) {
+  auto recorder = std::make_shared<referee::ReplayRecorder>(out.hz, std::move(kind));
+  return [=, info = std::move(info)](const referee::Simulation& sim) {
+    recorder->Observe(sim, nullptr);
+    if (sim.cycle() != total_cycles) return;
+    recorder->TakeFrame(sim, nullptr);
+    referee::Replay r = recorder->Take();
+    for (auto& robot : r.robots) robot.agent = agent;
+    r.title = title;
+    r.info = info;
+    r.info["build"] = VersionString();
+    WriteReplayOutput(out, r);
+  };
 }
 
 Json AgentInfo(const params::AgentDefinition& def) {
@@ -77,11 +143,13 @@ RecordedGame PlayGame(const params::AgentDefinition& left, const params::AgentDe
     };
   }
   RecordedGame out;
+  const double cpu_start = ProcessCpuSeconds();
   // Team names must differ for vision; the side keeps them apart in self-play.
   out.result = referee::RunGame(config, params::TeamFor(left, left.name + "-L", config.team_size),
                                 params::TeamFor(right, right.name + "-R", config.team_size));
+  out.game_cpu_s = ProcessCpuSeconds() - cpu_start;
   if (!recorder) return out;
-  out.recording_wall_s = recorder->wall_s();
+  out.recording_cpu_s = recorder->cpu_s();
   out.replay = recorder->Take();
   referee::Replay& r = out.replay;
   for (auto& robot : r.robots) robot.agent = robot.side == agent::Side::kLeft ? left.name : right.name;

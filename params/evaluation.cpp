@@ -341,7 +341,11 @@ EvaluationRecord AllFallenRecord(const Task& task, const EvaluationJob& job,
   return r;
 }
 
-EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
+EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job,
+                          const RunObserverFactory& observe) {
+  auto watch = [&](const std::string& run) {
+    return observe ? observe(run) : std::function<void(const referee::Simulation&)>();
+  };
   const auto wall_start = std::chrono::steady_clock::now();
   const agent::walk::WalkParams candidate = CandidateWalk(task, job);
   const auto problems = agent::walk::ValidateWalk(candidate);
@@ -362,6 +366,7 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
         config.profile = job.profile;
         config.seed = seed;
         config.policy = task.policy;
+        config.observer = watch(fmt::format("course run, seed {}", seed));
         const auto run = referee::RunCourse(*task.course, config, sets);
         t.rewards = ScoreCourse(run.segments, task.reward, job.weights);
         t.physics_failure = run.physics_failure;
@@ -374,6 +379,7 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
         config.profile = job.profile;
         config.seed = seed;
         config.walk_s = task.seconds;
+        config.observer = watch(fmt::format("sprint, seed {}", seed));
         const auto run = referee::RunSprint(config, candidate);
         const double distance = run.physics_failure ? 0.0 : run.distance_m;
         t.rewards = ScoreSegments({distance}, {run.falls > 0 || run.physics_failure});
@@ -391,6 +397,7 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
           config.seed = core::DeriveSeed(seed, static_cast<uint64_t>(k));
           config.policy = task.policy;
           config.seconds = task.seconds;
+          config.observer = watch(fmt::format("drive ball pose {}, seed {}", k + 1, config.seed));
           const auto run = referee::RunDriveBall(config, sets);
           rewards.push_back(run.progress_m - kFallPenalty * run.falls);
           fell.push_back(run.falls > 0);
@@ -418,14 +425,14 @@ EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job) {
   return r;
 }
 
-EvaluationRecord Evaluate(const EvaluationJob& job) {
+EvaluationRecord Evaluate(const EvaluationJob& job, const RunObserverFactory& observe) {
   const Task task = LoadTask(job.task);
   if (!job.task_hash.empty() && job.task_hash != task.content_hash)
     throw core::UsageError(
         "task `{}` has content hash {}, the job expects {}: the task file changed since the run "
         "started; restore it or start a new run",
         job.task, task.content_hash, job.task_hash);
-  return Evaluate(task, job);
+  return Evaluate(task, job, observe);
 }
 
 }  // namespace params

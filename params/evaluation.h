@@ -33,6 +33,7 @@
 // numbers (wall time aside).
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,6 +42,10 @@
 
 #include "params/task.h"
 #include "referee/physics_profile.h"
+
+namespace referee {
+class Simulation;
+}
 
 namespace params {
 
@@ -108,10 +113,17 @@ referee::TaskWalkSets TaskSets(const Task& task, const agent::walk::WalkParams& 
 /// The candidate's walk parameters from a job (values over the start set, or the set text).
 agent::walk::WalkParams CandidateWalk(const Task& task, const EvaluationJob& job);
 
+/// Watches the runs of an evaluation (replays): called as each run (a course run, a sprint, a
+/// drive-ball pose) starts, with a label such as "trial 1 (seed ...)"; returns the observer called
+/// after every cycle of that run.
+using RunObserverFactory =
+    std::function<std::function<void(const referee::Simulation&)>(const std::string& run)>;
+
 /// Runs the evaluation in this process.
-EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job);
+EvaluationRecord Evaluate(const Task& task, const EvaluationJob& job,
+                          const RunObserverFactory& observe = nullptr);
 /// Loads the job's task (checking its hash) and evaluates.
-EvaluationRecord Evaluate(const EvaluationJob& job);
+EvaluationRecord Evaluate(const EvaluationJob& job, const RunObserverFactory& observe = nullptr);
 
 /// The record of a candidate that could not be evaluated: every segment of every trial fell,
 /// nothing moved, scored by the task's arithmetic (DESIGN 6.4). `status` "failed" or "invalid".

@@ -373,6 +373,7 @@ CourseRunResult RunCourse(const Course& course, const CourseRunConfig& config,
   // One cycle; returns (fall began this cycle, ground path length this cycle).
   auto step = [&]() {
     sim.Cycle();
+    if (config.observer) config.observer(sim);
     const auto& r = sim.world().Readings(robot);
     const bool fallen = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
     const bool began = fallen && !was_fallen;

@@ -41,6 +41,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +53,8 @@
 #include "referee/physics_profile.h"
 
 namespace referee {
+
+class Simulation;
 
 /// Which of the modified goToTarget task's three weighted walks a segment is (paper Section 6).
 enum class WalkDirection { kNone = 0, kForward, kBackward, kSideways };
@@ -167,6 +170,8 @@ struct CourseRunConfig {
   double reach_radius_m = 0.2;       ///< a target is reached within this (DESIGN 6.3)
   double jitter_position_m = 0.05;   ///< uniform +-, each of x and y (DESIGN 6.1)
   double jitter_heading_deg = 10.0;  ///< uniform +-
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const Simulation&)> observer;
 };
 
 /// Raw measurements of one segment.

@@ -1,6 +1,7 @@
 #include "referee/replay_recorder.h"
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 
 #include "agent/set_role_reporter.h"
@@ -12,7 +13,12 @@ namespace referee {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Processor time of this process: a fair measure of the recorder's cost on a loaded machine.
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::string Name(std::string_view v) { return std::string(v); }
 
@@ -70,8 +76,22 @@ ReplayRecorder::ReplayRecorder(double hz, std::string kind) {
   replay_.hz = 1.0 / (stride_ * World::kStepS);
 }
 
+void ReplayRecorder::StartRun(std::string label) {
+  if (!replay_.frames.empty()) time_offset_s_ = replay_.frames.back().time_s + stride_ * World::kStepS;
+  begun_ = false;
+  last_frame_cycle_ = -1;
+  pending_run_ = std::move(label);
+  has_pending_run_ = true;
+}
+
 void ReplayRecorder::Begin(const Simulation& sim) {
   begun_ = true;
+  fallen_.assign(static_cast<size_t>(sim.num_robots()), false);
+  if (has_pending_run_) {
+    replay_.events.push_back({time_offset_s_, time_offset_s_, "run", std::nullopt, 0, pending_run_});
+    has_pending_run_ = false;
+  }
+  if (!replay_.robots.empty()) return;  // a later run of the same robots
   const FieldModel& field = sim.config().field;
   replay_.field = field;
   replay_.ball_radius_m = sim.config().ball_on_field ? field.ball_radius_m : 0.0;
@@ -79,7 +99,6 @@ void ReplayRecorder::Begin(const Simulation& sim) {
     const RobotSetup& s = sim.setup(RobotId{i});
     replay_.robots.push_back({s.side, s.unum, s.team, ""});
   }
-  fallen_.assign(static_cast<size_t>(sim.num_robots()), false);
 }
 
 void ReplayRecorder::TakeFrame(const Simulation& sim, const RulesAdapter* rules) {
@@ -88,8 +107,8 @@ void ReplayRecorder::TakeFrame(const Simulation& sim, const RulesAdapter* rules)
   last_frame_cycle_ = sim.cycle();
   const World& world = sim.world();
   ReplayFrame f;
-  f.time_s = world.time_s();
-  f.game_time_s = sim.status().game_time_s;
+  f.time_s = world.time_s() + time_offset_s_;
+  f.game_time_s = sim.status().game_time_s + time_offset_s_;
   f.play_mode = sim.status().play_mode;
   if (rules) {
     f.score_left = rules->state().score_left;
@@ -112,32 +131,34 @@ void ReplayRecorder::TakeFrame(const Simulation& sim, const RulesAdapter* rules)
 }
 
 void ReplayRecorder::Observe(const Simulation& sim, const RulesAdapter* rules) {
-  const auto start = Clock::now();
+  const double start = CpuSeconds();
   if (!begun_) Begin(sim);
   const World& world = sim.world();
-  const double t = world.time_s();
+  const double t = world.time_s() + time_offset_s_;
+  const double game_t = sim.status().game_time_s + time_offset_s_;
   if (rules)
     for (ReplayEvent& e : ReplayEventsOf(rules->last_events(), t)) replay_.events.push_back(std::move(e));
   if (rules)
     for (const RobotMove& m : rules->last_moves())
-      replay_.events.push_back({t, sim.status().game_time_s, "referee_move", m.player.side,
+      replay_.events.push_back({t, game_t, "referee_move", m.player.side,
                                 m.player.unum, Name(MoveReasonName(m.reason))});
   for (int i = 0; i < sim.num_robots(); ++i) {
     const RobotReadings& r = world.Readings(RobotId{i});
     const bool now = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
     if (now != fallen_[static_cast<size_t>(i)])
-      replay_.events.push_back({t, sim.status().game_time_s, now ? "fall" : "get_up", r.side,
+      replay_.events.push_back({t, game_t, now ? "fall" : "get_up", r.side,
                                 r.unum, ""});
     fallen_[static_cast<size_t>(i)] = now;
   }
   if (sim.cycle() % stride_ == 0) TakeFrame(sim, rules);
-  wall_s_ += std::chrono::duration<double>(Clock::now() - start).count();
+  cpu_s_ += CpuSeconds() - start;
 }
 
 void ReplayRecorder::AddEvent(const Simulation& sim, std::string kind, std::string detail) {
   if (!begun_) Begin(sim);
-  replay_.events.push_back(
-      {sim.world().time_s(), sim.status().game_time_s, std::move(kind), std::nullopt, 0, std::move(detail)});
+  replay_.events.push_back({sim.world().time_s() + time_offset_s_,
+                            sim.status().game_time_s + time_offset_s_, std::move(kind),
+                            std::nullopt, 0, std::move(detail)});
 }
 
 }  // namespace referee

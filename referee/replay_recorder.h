@@ -29,6 +29,9 @@ class ReplayRecorder {
 
   /// After a cycle of `sim`. `rules` may be null (protocols without a referee).
   void Observe(const Simulation& sim, const RulesAdapter* rules);
+  /// Starts another run (a trial, a task run) in the same replay: its frames follow the last one
+  /// in time (each run's simulation starts at 0), after a "run" event carrying `label`.
+  void StartRun(std::string label);
   /// A protocol's own event (course segments, trials) at the current time of `sim`.
   void AddEvent(const Simulation& sim, std::string kind, std::string detail);
   /// Forces a frame now (the last state of a run), unless one was taken this cycle.
@@ -39,8 +42,8 @@ class ReplayRecorder {
   Replay& replay() { return replay_; }
   /// The replay so far (moved out).
   Replay Take() { return std::move(replay_); }
-  /// Wall time spent recording so far.
-  double wall_s() const { return wall_s_; }
+  /// Processor time spent recording so far (Observe, frames included).
+  double cpu_s() const { return cpu_s_; }
 
  private:
   void Begin(const Simulation& sim);
@@ -49,8 +52,11 @@ class ReplayRecorder {
   int stride_ = 5;
   bool begun_ = false;
   int64_t last_frame_cycle_ = -1;
+  double time_offset_s_ = 0.0;  ///< added to each run's simulated and game time
+  std::string pending_run_;     ///< the label of a run that has not been observed yet
+  bool has_pending_run_ = false;
   std::vector<bool> fallen_;
-  double wall_s_ = 0.0;
+  double cpu_s_ = 0.0;
 };
 
 /// Replay events for one cycle's rules events (goal, play_mode, ball_out, ...).

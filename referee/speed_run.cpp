@@ -53,6 +53,7 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
     walker->Stand();
     for (int64_t i = 0; i < stand_cycles; ++i) {
       sim.Cycle();
+      if (config.observer) config.observer(sim);
       track_falls();
     }
     const auto& start = sim.world().Readings(robot);
@@ -86,6 +87,7 @@ SpeedTrialResult RunSpeedTrial(const SpeedTrialConfig& config,
     for (int64_t i = 0; i < walk_cycles; ++i) {
       if (config.hold_heading && !config.turn) steer();
       sim.Cycle();
+      if (config.observer) config.observer(sim);
       track_falls();
       const double heading = Heading(sim.world().Readings(robot));
       result.turned_deg += WrapPi(heading - previous_heading) / kDegToRad;

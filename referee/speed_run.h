@@ -16,6 +16,8 @@
 
 namespace referee {
 
+class Simulation;
+
 /// Fallen as the protocols define it (DESIGN 6.2): torso centre below 0.25 m or its up axis'
 /// z component below 0.6.
 inline constexpr double kFallenTorsoHeightM = 0.25;
@@ -35,6 +37,8 @@ struct SpeedTrialConfig {
   double walk_s = 10.0;            ///< measured walking time
   double jitter_position_m = 0.05; ///< uniform +-, each of x and y (DESIGN 6.1)
   double jitter_heading_deg = 10.0;///< uniform +-
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const Simulation&)> observer;
 };
 
 struct SpeedTrialResult {

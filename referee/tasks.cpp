@@ -25,6 +25,7 @@ SprintResult RunSprint(const SprintConfig& config, const agent::walk::WalkParams
   speed.direction_deg = 0.0;
   speed.stand_s = config.stand_s;
   speed.walk_s = config.walk_s;
+  speed.observer = config.observer;
   const SpeedTrialResult trial = RunSpeedTrial(speed, walk);
   SprintResult result;
   result.seed = config.seed;
@@ -117,6 +118,7 @@ DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& 
                                  std::atan2(forward.y(), forward.x()),
                                  sim.world().Ball().position_m.head<2>(), goal));
       sim.Cycle();
+      if (config.observer) config.observer(sim);
       const auto& r = sim.world().Readings(robot);
       const bool fallen = IsFallen(r.torso_pose.translation().z(), TorsoUprightness(r));
       if (fallen && !was_fallen) ++result.falls;

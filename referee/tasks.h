@@ -31,6 +31,8 @@ struct SprintConfig {
   uint64_t seed = 0;
   double stand_s = 1.0;
   double walk_s = 10.0;  ///< paper 5.2: ten seconds from a complete stop
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const Simulation&)> observer;
 };
 
 struct SprintResult {
@@ -54,6 +56,8 @@ struct DriveBallConfig {
   double seconds = 15.0;        ///< paper 5.3
   double min_distance_m = 0.5;  ///< robot-ball start distance range (DESIGN 6.3)
   double max_distance_m = 2.0;
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const Simulation&)> observer;
 };
 
 struct DriveBallResult {

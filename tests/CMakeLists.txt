@@ -10,7 +10,7 @@ holowalk_test(referee DEPS holowalk::referee)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
 holowalk_test(reports DEPS holowalk::reports holowalk::params)
-holowalk_test(app DEPS holowalk::reports)
+holowalk_test(app DEPS holowalk::reports holowalk::simspark)
 
 # Test support programs (not Catch2 tests). fake_worker is a scripted worker process for the
 # worker-pool tests, which find it through HOLOWALK_FAKE_WORKER.
