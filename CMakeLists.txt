@@ -9,6 +9,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HOLOWALK_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(HOLOWALK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HOLOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOLOWALK_FUZZ "Build the libFuzzer target of the SimSpark protocol readers (clang)" OFF)
+if(HOLOWALK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOLOWALK_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Coverage for libFuzzer in every library; the fuzz target links the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -28,11 +37,13 @@ include(cmake/holowalk.cmake)
 find_package(Git QUIET)
 
 # Dependencies point one way: core <- agent <- referee <- params <- league <- reports <- app;
-# simspark (the real simulator's protocols) uses agent and core only.
+# simspark (the real simulator's protocols) uses agent and core only; serve (holowalk's world
+# as a SimSpark server) composes simspark and referee.
 add_subdirectory(core)
 add_subdirectory(agent)
 add_subdirectory(simspark)
 add_subdirectory(referee)
+add_subdirectory(serve)
 add_subdirectory(params)
 add_subdirectory(league)
 add_subdirectory(reports)

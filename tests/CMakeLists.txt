@@ -7,6 +7,7 @@ holowalk_test(core DEPS holowalk::core)
 holowalk_test(agent DEPS holowalk::agent)
 holowalk_test(simspark DEPS holowalk::simspark)
 holowalk_test(referee DEPS holowalk::referee)
+holowalk_test(serve DEPS holowalk::serve holowalk::params)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
 holowalk_test(reports DEPS holowalk::reports holowalk::params)
@@ -35,4 +36,13 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
     target_compile_definitions(league_${stem} PRIVATE
       HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
   endforeach()
+endif()
+
+# The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
+# says how to run it); only with -DHOLOWALK_FUZZ=ON and clang.
+if(HOLOWALK_FUZZ)
+  add_executable(simspark_protocol_fuzz simspark/fuzz/protocol_fuzz.cpp)
+  target_link_libraries(simspark_protocol_fuzz PRIVATE holowalk::simspark)
+  target_link_options(simspark_protocol_fuzz PRIVATE -fsanitize=fuzzer)
+  holowalk_target_defaults(simspark_protocol_fuzz)
 endif()
