@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -149,7 +150,7 @@ RecordedGame PlayGame(const params::AgentDefinition& left, const params::AgentDe
                                 params::TeamFor(right, right.name + "-R", config.team_size));
   out.game_cpu_s = ProcessCpuSeconds() - cpu_start;
   if (!recorder) return out;
-  out.recording_cpu_s = recorder->cpu_s();
+  out.recording_cpu_s = recorder->cost_s();
   out.replay = recorder->Take();
   referee::Replay& r = out.replay;
   for (auto& robot : r.robots) robot.agent = robot.side == agent::Side::kLeft ? left.name : right.name;

@@ -51,7 +51,7 @@ nlohmann::ordered_json AgentInfo(const params::AgentDefinition& def);
 struct RecordedGame {
   referee::GameResult result;
   referee::Replay replay;
-  double recording_cpu_s = 0.0;  ///< recorder processor time inside the game loop
+  double recording_cpu_s = 0.0;  ///< recorder time inside the game loop (ReplayRecorder::cost_s)
   double game_cpu_s = 0.0;       ///< processor time of the whole game, recording included
 };
 

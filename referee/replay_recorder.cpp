@@ -1,7 +1,6 @@
 #include "referee/replay_recorder.h"
 
-#include <time.h>
-
+#include <chrono>
 #include <cmath>
 
 #include "agent/set_role_reporter.h"
@@ -13,11 +12,10 @@ namespace referee {
 
 namespace {
 
-// Processor time of this process: a fair measure of the recorder's cost on a loaded machine.
-double CpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+// A monotonic clock for the recorder's own intervals: each lasts microseconds, far below the
+// scheduler tick that processor-time clocks advance by, and is rarely preempted.
+double NowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string Name(std::string_view v) { return std::string(v); }
@@ -131,7 +129,7 @@ void ReplayRecorder::TakeFrame(const Simulation& sim, const RulesAdapter* rules)
 }
 
 void ReplayRecorder::Observe(const Simulation& sim, const RulesAdapter* rules) {
-  const double start = CpuSeconds();
+  const double start = NowSeconds();
   if (!begun_) Begin(sim);
   const World& world = sim.world();
   const double t = world.time_s() + time_offset_s_;
@@ -151,7 +149,7 @@ void ReplayRecorder::Observe(const Simulation& sim, const RulesAdapter* rules) {
     fallen_[static_cast<size_t>(i)] = now;
   }
   if (sim.cycle() % stride_ == 0) TakeFrame(sim, rules);
-  cpu_s_ += CpuSeconds() - start;
+  cost_s_ += NowSeconds() - start;
 }
 
 void ReplayRecorder::AddEvent(const Simulation& sim, std::string kind, std::string detail) {

@@ -42,8 +42,9 @@ class ReplayRecorder {
   Replay& replay() { return replay_; }
   /// The replay so far (moved out).
   Replay Take() { return std::move(replay_); }
-  /// Processor time spent recording so far (Observe, frames included).
-  double cpu_s() const { return cpu_s_; }
+  /// Time spent in Observe so far (frames included), summed over its calls on a monotonic
+  /// clock: intervals of microseconds, so close to the processor time they took.
+  double cost_s() const { return cost_s_; }
 
  private:
   void Begin(const Simulation& sim);
@@ -56,7 +57,7 @@ class ReplayRecorder {
   std::string pending_run_;     ///< the label of a run that has not been observed yet
   bool has_pending_run_ = false;
   std::vector<bool> fallen_;
-  double cpu_s_ = 0.0;
+  double cost_s_ = 0.0;
 };
 
 /// Replay events for one cycle's rules events (goal, play_mode, ball_out, ...).

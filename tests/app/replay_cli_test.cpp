@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "referee/replay.h"
+#include "simspark/monitor_log.h"
 #include "tests/app/run_command.h"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,13 @@ int Sql(const fs::path& db, const std::string& statement) {
   return std::system(("sqlite3 " + db.string() + " \"" + statement + "\"").c_str());
 }
 
-const std::string kGame = "game --left Initial --right GoToTarget --seed 5 --half-seconds 6";
+// Agents by path, so that the test does not depend on where the executable looks for names.
+std::string Agent(const std::string& file) {
+  return std::string(HOLOWALK_SOURCE_DIR) + "/params/agents/" + file + ".toml";
+}
+
+const std::string kGame = "game --left " + Agent("initial") + " --right " + Agent("gototarget") +
+                          " --seed 5 --half-seconds 6";
 
 }  // namespace
 
@@ -83,7 +90,7 @@ TEST_CASE("game --replay records the game without changing it", "[app][replay]")
 
 TEST_CASE("view writes one self-contained page, and refuses a bad replay", "[app][replay]") {
   const fs::path dir = TempDir("view");
-  REQUIRE(RunHolowalk("game --left Initial --right Initial --half-seconds 1 --replay " + (dir / "g.hwr").string()).status == 0);
+  REQUIRE(RunHolowalk("game --left " + Agent("initial") + " --right " + Agent("initial") + " --half-seconds 1 --replay " + (dir / "g.hwr").string()).status == 0);
   const auto view = RunHolowalk("view " + (dir / "g.hwr").string() + " --out " + (dir / "p.html").string());
   REQUIRE(view.status == 0);
   const std::string page = ReadWhole(dir / "p.html");
@@ -127,7 +134,8 @@ TEST_CASE("replay flags out of range are usage errors", "[app][replay]") {
 TEST_CASE("replay --db plays a stored game again and refuses when anything differs",
           "[app][replay]") {
   const fs::path dir = TempDir("db");
-  std::ofstream(dir / "tiny.toml") << "name = \"tiny\"\nagents = [\"Initial\", \"GoToTarget\"]\n"
+  std::ofstream(dir / "tiny.toml") << "name = \"tiny\"\nagents = [\"" << Agent("initial") << "\", \""
+                                   << Agent("gototarget") << "\"]\n"
                                       "games_per_pairing = 2\nhalf_seconds = 3\nprofile = \"fast\"\n"
                                       "seed = 9\njobs = 2\n";
   const fs::path db = dir / "tiny.db";
@@ -160,5 +168,33 @@ TEST_CASE("replay --db plays a stored game again and refuses when anything diffe
   const auto missing = RunHolowalk("replay --db " + db.string() + " --game 99 --out " + out.string());
   CHECK(missing.status == 2);
   CHECK_THAT(missing.err, Catch::Contains("--game 99"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("game --format roboviz writes the monitor log of the game its replay holds", "[app][replay]") {
+  const fs::path dir = TempDir("roboviz");
+  const std::string game = "game --left " + Agent("final") + " --right " + Agent("initial") +
+                           " --seed 4 --half-seconds 2 --replay-hz 5 --replay ";
+  REQUIRE(RunHolowalk(game + (dir / "g.hwr").string()).status == 0);
+  REQUIRE(RunHolowalk(game + (dir / "g.log").string() + " --format roboviz").status == 0);
+  const referee::Replay r = referee::ReadReplayFile(dir / "g.hwr");
+  const auto messages = simspark::ReadMonitorLog(ReadWhole(dir / "g.log"));
+  REQUIRE(messages.size() == r.frames.size());
+  const auto scenes = simspark::ResolveMonitorScenes(messages);
+  std::vector<size_t> torso;  // the node of each robot's torso
+  for (size_t k = 0; k + 3 < scenes[0].size(); ++k)
+    if (scenes[0][k].depth == 0 && scenes[0][k + 3].mesh == "models/naobody0.obj") torso.push_back(k + 1);
+  REQUIRE(torso.size() == r.robots.size());
+  CHECK(messages[0].state.at("team_left") == std::vector<std::string>{r.robots[0].team});
+  for (size_t f = 0; f < r.frames.size(); ++f) {
+    const auto& frame = r.frames[f];
+    CHECK(std::stod(messages[f].state.at("time")[0]) == Approx(frame.time_s).margin(1e-4));
+    for (size_t i = 0; i < torso.size(); ++i) {
+      const auto pose = simspark::NodeTransform(scenes[f][torso[i]]);
+      CHECK((pose.translation() - frame.robots[i].torso_m).cwiseAbs().maxCoeff() <= 0.0051);
+      CHECK((pose.linear() - frame.robots[i].TorsoPose().linear()).cwiseAbs().maxCoeff() <= 0.0051);
+    }
+    CHECK((simspark::NodeTransform(scenes[f][0]).translation() - frame.ball_m).cwiseAbs().maxCoeff() <= 0.0051);
+  }
   fs::remove_all(dir);
 }

@@ -96,8 +96,9 @@ TEST_CASE("the viewer page in headless chromium shows what the replay holds", "[
 
   // A synthetic replay with a known goal, and a real (short) game.
   referee::WriteReplayFile(dir / "synthetic.hwr", Synthetic());
-  REQUIRE(Run(fmt::format("cd {} && {} game --left Final --right Initial --seed 2 --half-seconds 3 "
-                          "--replay {} >/dev/null 2>&1", HOLOWALK_SOURCE_DIR, holowalk,
+  const std::string agents = std::string(HOLOWALK_SOURCE_DIR) + "/params/agents/";
+  REQUIRE(Run(fmt::format("{} game --left {}final.toml --right {}initial.toml --seed 2 "
+                          "--half-seconds 3 --replay {} >/dev/null 2>&1", holowalk, agents, agents,
                           (dir / "game.hwr").string())) == 0);
   const std::string bytes = Slurp(dir / "game.hwr");
   std::ofstream(dir / "cut.hwr", std::ios::binary) << bytes.substr(0, bytes.size() - 100);

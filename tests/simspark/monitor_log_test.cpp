@@ -157,7 +157,9 @@ TEST_CASE("a real server's monitor stream reads back, and holowalk's robots look
   // play modes are the server's first 17.
   const simspark::MonitorLog ours = TwoRobots(2);
   const auto mine = simspark::ReadMonitorLog(simspark::WriteMonitorLog(ours));
-  for (const auto& [name, args] : mine[0].state) CHECK(header.state.count(name) == 1);
+  // (The capture had a left team only, so its header has no team_right.)
+  for (const auto& [name, args] : mine[0].state)
+    if (name != "team_right") CHECK(header.state.count(name) == 1);
   const auto& modes = header.state.at("play_modes");
   REQUIRE(modes.size() >= 17);
   CHECK(std::vector<std::string>(modes.begin(), modes.begin() + 17) == mine[0].state.at("play_modes"));
@@ -178,14 +180,15 @@ TEST_CASE("a real server's monitor stream reads back, and holowalk's robots look
   const auto our_robots = RobotWrappers(mine[0].nodes);
   CHECK(subtree(mine[0].nodes, our_robots[0]) == subtree(header.nodes, server_robots[0]));
 
-  // Frame contents: after the trainer's move, agent 2's torso transform is the field-frame pose
-  // holowalk writes for a robot there: torso centre at (-1.5, 0.3), construction +y (the way it
-  // faces) along 90 deg, upright.
+  // Frame contents: after the trainer's (move -1.5 0.3 0.4 90), agent 2's torso transform is a
+  // field-frame pose in holowalk's convention: the torso centre at (-1.5, 0.3), and the rotation
+  // taking the construction frame (the robot faces +y) to the field: Rz(90 deg), so it faces 180
+  // deg (a beam or move to angle a is Rz(a); holowalk's heading-0 robot is Rz(-90 deg)).
   const auto torso = simspark::NodeTransform(scenes[6][server_robots[1] + 1]);
   CHECK(torso.translation().x() == Approx(-1.5).margin(0.02));
   CHECK(torso.translation().y() == Approx(0.3).margin(0.02));
   const Eigen::Vector3d facing = torso.linear() * Eigen::Vector3d::UnitY();
-  CHECK(std::atan2(facing.y(), facing.x()) * 180 / std::numbers::pi == Approx(90).margin(3));
+  CHECK(std::abs(std::atan2(facing.y(), facing.x()) * 180 / std::numbers::pi) == Approx(180).margin(3));
   CHECK((torso.linear() * Eigen::Vector3d::UnitZ()).z() > 0.99);
   simspark::MonitorLog placed = TwoRobots(1);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
