@@ -96,8 +96,9 @@ TEST_CASE("view writes one self-contained page, and refuses a bad replay", "[app
   const std::string page = ReadWhole(dir / "p.html");
   CHECK_THAT(page, Catch::StartsWith("<!doctype html>"));
   CHECK_THAT(page, Catch::Contains("three.js r149") && Catch::Contains("MIT License"));
-  // Nothing is loaded from elsewhere: no external scripts, styles, images or fetches.
-  for (const char* external : {"<script src", "<link", "<img", "fetch(", "import("})
+  // Nothing is loaded from elsewhere: no external scripts, styles or images (that the page makes
+  // no request at all when opened is checked in a browser: tests/reports/viewer_browser.mjs).
+  for (const char* external : {"<script src", "<link", "<img", "<iframe", "url(http"})
     CHECK(page.find(external) == std::string::npos);
   CHECK(page.find("{{") == std::string::npos);
 
@@ -136,32 +137,32 @@ TEST_CASE("replay --db plays a stored game again and refuses when anything diffe
   const fs::path dir = TempDir("db");
   std::ofstream(dir / "tiny.toml") << "name = \"tiny\"\nagents = [\"" << Agent("initial") << "\", \""
                                    << Agent("gototarget") << "\"]\n"
-                                      "games_per_pairing = 2\nhalf_seconds = 3\nprofile = \"fast\"\n"
+                                      "format = \"round-robin\"\ngames_per_pairing = 2\nhalf_seconds = 3\nprofile = \"fast\"\n"
                                       "seed = 9\njobs = 2\n";
   const fs::path db = dir / "tiny.db";
   const auto run = RunHolowalk("league run " + (dir / "tiny.toml").string() + " --db " + db.string());
   REQUIRE(run.status == 0);
-  const fs::path out = dir / "g2.hwr";
-  const auto ok = RunHolowalk("replay --db " + db.string() + " --game 2 --out " + out.string());
+  const fs::path out = dir / "g1.hwr";
+  const auto ok = RunHolowalk("replay --db " + db.string() + " --game 1 --out " + out.string());
   REQUIRE(ok.status == 0);
   CHECK_THAT(ok.err, Catch::Contains("hashes match the store"));
   const referee::Replay r = referee::ReadReplayFile(out);
-  CHECK(r.info["league"]["game_id"] == 2);
-  CHECK(r.robots[0].agent == "GoToTarget");  // game 2 swaps the sides
+  CHECK(r.info["league"]["game_id"] == 1);
+  CHECK(r.robots[0].agent == "GoToTarget");  // game 1 (ids from 0) swaps the sides
 
   auto refused = [&](const std::string& extra, const std::string& what) {
     fs::remove(out);
-    const auto res = RunHolowalk("replay --db " + db.string() + " --game 2 --out " + out.string() + extra);
+    const auto res = RunHolowalk("replay --db " + db.string() + " --game 1 --out " + out.string() + extra);
     CHECK(res.status == 2);
-    CHECK_THAT(res.err, Catch::Contains("game 2 cannot be replayed") && Catch::Contains(what));
+    CHECK_THAT(res.err, Catch::Contains("game 1 cannot be replayed") && Catch::Contains(what));
     CHECK_FALSE(fs::exists(out));
   };
-  REQUIRE(Sql(db, "UPDATE result SET build = 'holowalk 0.0.9 (git 1234567)' WHERE game_id = 2") == 0);
+  REQUIRE(Sql(db, "UPDATE result SET build = 'holowalk 0.0.9 (git 1234567)' WHERE game_id = 1") == 0);
   refused("", "build: ");
-  CHECK(RunHolowalk("replay --db " + db.string() + " --game 2 --any-build --out " + out.string()).status == 0);
-  REQUIRE(Sql(db, "UPDATE result SET telemetry = json_set(telemetry, '$.world_hash', '00000000000000ff') WHERE game_id = 2") == 0);
+  CHECK(RunHolowalk("replay --db " + db.string() + " --game 1 --any-build --out " + out.string()).status == 0);
+  REQUIRE(Sql(db, "UPDATE result SET telemetry = json_set(telemetry, '$.world_hash', '00000000000000ff') WHERE game_id = 1") == 0);
   refused(" --any-build", "world hash: ");
-  REQUIRE(Sql(db, "UPDATE result SET left_hash = 'abcdef0123456789', left_set_hashes = json_set(left_set_hashes, '$.goToTarget', 'f00') WHERE game_id = 2") == 0);
+  REQUIRE(Sql(db, "UPDATE result SET left_hash = 'abcdef0123456789', left_set_hashes = json_set(left_set_hashes, '$.goToTarget', 'f00') WHERE game_id = 1") == 0);
   refused(" --any-build", "left agent GoToTarget: hash");
   refused(" --any-build", "set `goToTarget` hash");
 
