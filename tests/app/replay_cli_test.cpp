@@ -162,9 +162,9 @@ TEST_CASE("replay --db plays a stored game again and refuses when anything diffe
   CHECK(RunHolowalk("replay --db " + db.string() + " --game 1 --any-build --out " + out.string()).status == 0);
   REQUIRE(Sql(db, "UPDATE result SET telemetry = json_set(telemetry, '$.world_hash', '00000000000000ff') WHERE game_id = 1") == 0);
   refused(" --any-build", "world hash: ");
-  REQUIRE(Sql(db, "UPDATE result SET left_hash = 'abcdef0123456789', left_set_hashes = json_set(left_set_hashes, '$.goToTarget', 'f00') WHERE game_id = 1") == 0);
+  REQUIRE(Sql(db, "UPDATE result SET left_hash = 'abcdef0123456789', left_set_hashes = json_set(left_set_hashes, '$.walk', 'f00') WHERE game_id = 1") == 0);
   refused(" --any-build", "left agent GoToTarget: hash");
-  refused(" --any-build", "set `goToTarget` hash");
+  refused(" --any-build", "set `walk` hash");
 
   const auto missing = RunHolowalk("replay --db " + db.string() + " --game 99 --out " + out.string());
   CHECK(missing.status == 2);
