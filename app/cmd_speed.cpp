@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -30,6 +31,7 @@
 #include "core/stats.h"
 #include "core/text.h"
 #include "league/speed_store.h"
+#include "app/replay_support.h"
 #include "params/agent_def.h"
 #include "params/lookup.h"
 #include "params/parameter_set.h"
@@ -55,6 +57,7 @@ struct SpeedOptions {
   std::string server;          ///< HOST[:PORT] of a SimSpark server's agent port; empty: the world
   uint16_t monitor_port = 3200;  ///< its monitor/trainer port (same host)
   std::string server_version;  ///< what the server is (the campaign's profile is "server VERSION")
+  ReplayOutput replay;  ///< replay.path: a folder, one replay per trial
 };
 
 /// One trial, in holowalk's world or in a SimSpark server.
@@ -301,6 +304,10 @@ void RunSpeed(const SpeedOptions& o) {
   // A SimSpark server plays by its own physics; its campaigns are marked with its version.
   const std::string profile_label =
       o.server.empty() ? std::string(referee::ProfileName(profile)) : ServerProfileLabel(o);
+  CheckReplayOutput(o.replay);
+  if (!o.replay.path.empty() && !std::filesystem::is_directory(o.replay.path))
+    throw core::UsageError("--replay {}: not a folder (one replay per trial is written there)",
+                           o.replay.path);
   const Walk walk = LoadWalk(o.walk);
 
   std::vector<double> directions;
@@ -327,6 +334,21 @@ void RunSpeed(const SpeedOptions& o) {
     config.hold_heading = o.hold_heading;
     config.walk_s = o.seconds;
     config.stand_s = o.stand_seconds;
+    if (!o.replay.path.empty()) {
+      const params::ParameterSet& set = walk.SetFor(direction_deg, o.turn);
+      const std::string label = DirectionLabel(direction_deg, o.turn);
+      ReplayOutput out = o.replay;
+      out.path = (std::filesystem::path(o.replay.path) /
+                  fmt::format("{}-{}-seed{}.hwr", set.meta.name, label, seed)).string();
+      const auto cycles = std::llround(config.stand_s / 0.02) + std::llround(config.walk_s / 0.02);
+      config.observer = RecordRunTo(
+          out, "speed", cycles, set.meta.name,
+          {{"walk", walk.name}, {"set", set.meta.name}, {"set_hash", set.content_hash},
+           {"direction", label}, {"direction_deg", direction_deg}, {"seed", seed},
+           {"profile", std::string(referee::ProfileName(profile))}, {"stand_s", config.stand_s},
+           {"walk_s", config.walk_s}},
+          fmt::format("{} {} (seed {}, {:g} s)", set.meta.name, label, seed, config.walk_s));
+    }
     return config;
   };
 
@@ -512,6 +534,10 @@ void AddSpeed(CLI::App& root) {
   cmd->add_option("--server-version", options->server_version,
                   "What the --server is, one word (e.g. rcssserver3d-0.7.0); the campaign's "
                   "profile becomes `server VERSION` (required with --server and --db)");
+  cmd->add_option("--replay", options->replay.path,
+                  "Record every trial played to this folder (WALK-DIRECTION-seedN.hwr; "
+                  "holowalk view FILE draws one)");
+  AddReplayFlags(cmd, options->replay, /*formats=*/false);
   cmd->callback([options] { RunSpeed(*options); });
 }
 

@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,6 +33,10 @@
 #include "agent/walk/walk_params.h"
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
+
+namespace referee {
+class Simulation;
+}  // namespace referee
 
 namespace protocols {
 
@@ -76,6 +81,8 @@ struct CourseRunConfig {
   double reach_radius_m = 0.2;       ///< a target is reached within this (DESIGN 6.3)
   double jitter_position_m = 0.05;   ///< uniform +-, each of x and y (DESIGN 6.1)
   double jitter_heading_deg = 10.0;  ///< uniform +-
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const referee::Simulation&)> observer;
 };
 
 /// Raw measurements of one segment.
