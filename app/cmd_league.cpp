@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,13 @@
 #include "core/fields.h"
 #include "league/config.h"
 #include "league/runner.h"
+#include "league/sprt.h"
 #include "league/standings.h"
 #include "league/store.h"
 #include "params/agent_def.h"
 #include "reports/league_report.h"
+#include "reports/null_report.h"
+#include "reports/pairs_report.h"
 
 namespace app {
 namespace {
@@ -43,6 +47,12 @@ struct LeagueOptions {
   std::optional<std::string> profile;
   std::optional<std::int64_t> seed;
   std::optional<std::string> worker;
+  // Sequential test ([sprt] keys; --sprt alone takes the file's or the defaults).
+  bool sprt = false;
+  std::optional<double> sprt_d0;
+  std::optional<double> sprt_d1;
+  std::optional<double> sprt_alpha;
+  std::optional<double> sprt_beta;
   int standings_every = 10;
   double progress_interval_s = 10.0;
   // Back-end.
@@ -63,7 +73,45 @@ void PrintTables(league::LeagueStore& store) {
   std::cout << reports::RenderLeagueReport(reports::ReportKind::kCross, reports::Format::kText, info, games)
             << "\n"
             << reports::RenderLeagueReport(reports::ReportKind::kRecord, reports::Format::kText, info, games);
+  if (info.config.sprt.enabled)
+    std::cout << "\n"
+              << reports::RenderPairsReport(reports::Format::kText, info, games);
   std::cout.flush();
+}
+
+// --sprt and --sprt-*: each given flag overrides its [sprt] key; with any of them, keys the file
+// lacks take the defaults (H0: <= 0, H1: >= 0.3 goals per game, alpha = beta = 0.05).
+void ApplySprtFlags(const LeagueOptions& o, core::Document& doc) {
+  const bool any = o.sprt || o.sprt_d0 || o.sprt_d1 || o.sprt_alpha || o.sprt_beta;
+  if (!any) return;
+  const league::SprtSettings defaults;
+  const auto apply = [&](const char* key, const std::optional<double>& flag, double fallback,
+                         const char* flag_name) {
+    const std::string full = fmt::format("{}.{}", league::kSprtSection, key);
+    if (flag) {
+      doc.Set(full, core::FieldValue(*flag), flag_name);
+    } else if (!doc.Has(full)) {
+      doc.Set(full, core::FieldValue(fallback), fmt::format("--sprt (default of {})", flag_name));
+    }
+  };
+  apply("d0_goals", o.sprt_d0, defaults.d0_goals, "--sprt-d0");
+  apply("d1_goals", o.sprt_d1, defaults.d1_goals, "--sprt-d1");
+  apply("alpha", o.sprt_alpha, defaults.alpha, "--sprt-alpha");
+  apply("beta", o.sprt_beta, defaults.beta, "--sprt-beta");
+}
+
+// Failed games a resume would play: all of them, except in pairings whose sequential test has
+// finished (those play no more).
+std::int64_t FailedStillToPlay(league::LeagueStore& store) {
+  const league::LeagueInfo info = store.Info();
+  if (!info.config.sprt.enabled) return store.Counts().failed;
+  std::set<int> finished;
+  for (const auto& t : league::StoredSprt(store))
+    if (t.finished()) finished.insert(t.pairing);
+  std::int64_t failed = 0;
+  for (const auto& row : store.Games())
+    failed += row.result && row.result->status == league::kStatusFailed && !finished.count(row.game.pairing);
+  return failed;
 }
 
 void Play(league::LeagueStore& store, const LeagueOptions& o) {
@@ -113,12 +161,13 @@ void Play(league::LeagueStore& store, const LeagueOptions& o) {
         summary.cancelled, store.path());
   }
   PrintTables(store);
-  if (summary.counts.failed > 0) {
+  const std::int64_t failed = FailedStillToPlay(store);
+  if (failed > 0) {
     throw core::RuntimeError(
         "{} game(s) failed (listed above: crashes, hangs and bad records were tried {} times; "
         "a worker that refused its command line, once); `holowalk league resume --db {}` plays "
         "them again",
-        summary.counts.failed, run.max_attempts, store.path());
+        failed, run.max_attempts, store.path());
   }
 }
 
@@ -142,8 +191,7 @@ void CheckAgentsPlayable(const league::LeagueConfig& config, const core::Documen
   throw core::Error(core::ErrorKind::kUsage, message);
 }
 
-void RunNew(const LeagueOptions& o) {
-  core::Document doc = core::Document::LoadToml(o.config);
+void RunNewFrom(core::Document& doc, const LeagueOptions& o) {
   if (o.jobs) doc.Set("jobs", core::FieldValue(static_cast<int64_t>(*o.jobs)), "--jobs");
   if (o.games_per_pairing)
     doc.Set("games_per_pairing", core::FieldValue(static_cast<int64_t>(*o.games_per_pairing)),
@@ -152,10 +200,44 @@ void RunNew(const LeagueOptions& o) {
   if (o.profile) doc.Set("profile", core::FieldValue(*o.profile), "--profile");
   if (o.seed) doc.Set("seed", core::FieldValue(static_cast<int64_t>(*o.seed)), "--seed");
   if (o.worker) doc.Set("worker", core::FieldValue(*o.worker), "--worker");
+  ApplySprtFlags(o, doc);
   const league::LeagueConfig config = league::LoadLeagueConfig(doc);
   if (config.worker.empty()) CheckAgentsPlayable(config, doc);
   league::LeagueStore store = league::LeagueStore::Create(o.db, config, VersionString());
   Play(store, o);
+}
+
+void RunNew(const LeagueOptions& o) {
+  core::Document doc = core::Document::LoadToml(o.config);
+  RunNewFrom(doc, o);
+}
+
+// `league null`: the agent against itself, one game per seed, then the null check's verdict.
+// A store that already holds the null league goes on (as `league resume`).
+void RunNull(const LeagueOptions& o, const std::string& agent) {
+  if (std::filesystem::exists(o.db)) {
+    league::LeagueStore store = league::LeagueStore::Open(o.db, /*read_only=*/false);
+    const league::LeagueInfo info = store.Info();
+    if (info.config.agents != std::vector<std::string>{agent} || !info.config.self_play)
+      throw core::UsageError("`{}` holds league \"{}\", not the null league of {}; give another --db",
+                             o.db, info.config.name, agent);
+    std::cerr << fmt::format("`{}` holds the null league of {}; resuming it\n", o.db, agent);
+    Play(store, o);
+  } else {
+    if (agent.empty() || agent.find_first_of("\"\\ \t\n") != std::string::npos)
+      throw core::UsageError("--agent \"{}\" is not accepted; an agent name (params/agents/NAME.toml)",
+                             agent);
+    core::Document doc = core::Document::ParseToml(
+        fmt::format("name = \"null-{}\"\nagents = [\"{}\"]\nformat = \"round-robin\"\n"
+                    "self_play = true\ngames_per_pairing = 40\nhalf_seconds = 300\n"
+                    "profile = \"fast\"\nseed = 1\n",
+                    agent, agent),
+        "league null");
+    RunNewFrom(doc, o);
+  }
+  league::LeagueStore store = league::LeagueStore::Open(o.db, /*read_only=*/true);
+  std::cout << "\n" << reports::RenderNullReport(reports::Format::kText, store.Info(), store.Games());
+  std::cout.flush();
 }
 
 void Resume(const LeagueOptions& o) {
@@ -175,6 +257,8 @@ void Status(const LeagueOptions& o) {
       c.aborted, c.failed, c.missing() + c.failed);
   std::cout << league::StandingsLine(league::AgentRecords(games, info.config.agents), c.finished())
             << "\n";
+  for (const auto& t : league::StoredSprt(store))
+    std::cout << league::SprtLine(t, info.config.sprt.hypotheses()) << "\n";
   if (store.HasSlurmTable()) {
     const auto queued = store.OpenSlurmTasks();
     if (!queued.empty())
@@ -241,8 +325,34 @@ void AddLeague(CLI::App& root) {
   run->add_option("--half-seconds", options->half_seconds, "Length of each half [s]");
   run->add_option("--profile", options->profile, "Physics profile: fast|faithful");
   run->add_option("--seed", options->seed, "League seed (every game seed derives from it)");
+  run->add_flag("--sprt", options->sprt,
+                "Stop each pairing by a sequential test of its mean goal difference per game "
+                "(the file's [sprt] keys, or H0: <= 0, H1: >= 0.3, alpha = beta = 0.05)");
+  run->add_option("--sprt-d0", options->sprt_d0,
+                  "SPRT H0: mean goal difference per game <= D0 (implies --sprt)");
+  run->add_option("--sprt-d1", options->sprt_d1,
+                  "SPRT H1: mean goal difference per game >= D1 (> D0; implies --sprt)");
+  run->add_option("--sprt-alpha", options->sprt_alpha,
+                  "SPRT false-positive rate, P(accept H1 | D0) (implies --sprt)");
+  run->add_option("--sprt-beta", options->sprt_beta,
+                  "SPRT false-negative rate, P(accept H0 | D1) (implies --sprt)");
   AddPlayOptions(run, *options);
   run->callback([options] { RunNew(*options); });
+
+  auto* null = league->add_subcommand(
+      "null", "Null-league check: an agent against itself, one game per seed, and whether the "
+              "harness shows a side, kick-off or seed bias");
+  auto agent = std::make_shared<std::string>();
+  null->add_option("--agent", *agent, "The agent to play against itself")->required();
+  null->add_option("--db", options->db, "League store (created, or resumed if it holds this check)")
+      ->capture_default_str();
+  null->add_option("--games", options->games_per_pairing, "Self-play games, each on its own seed "
+                                                          "(even; default 40)");
+  null->add_option("--half-seconds", options->half_seconds, "Length of each half [s] (default 300)");
+  null->add_option("--profile", options->profile, "Physics profile: fast|faithful (default fast)");
+  null->add_option("--seed", options->seed, "League seed (default 1)");
+  AddPlayOptions(null, *options);
+  null->callback([options, agent] { RunNull(*options, *agent); });
 
   auto* resume = league->add_subcommand("resume", "Play the games a stopped league still lacks");
   resume->add_option("--db", options->db, "League store")->capture_default_str();

@@ -233,6 +233,10 @@ class Runner {
       while (!stopping_ && !queue_.empty() && static_cast<int>(running_.size()) < max_running_) {
         Pending next = std::move(queue_.front());
         queue_.pop_front();
+        if (next.attempt == 1 && config_.skip && config_.skip(jobs_[next.index])) {
+          ++summary_.skipped;
+          continue;
+        }
         Launch(std::move(next));
       }
       if (running_.empty()) continue;

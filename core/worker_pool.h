@@ -83,6 +83,10 @@ struct WorkerPoolConfig {
   /// Optional stop flag (set from the caller's SIGINT handler): when it turns true, no new job
   /// starts, running ones are killed and reported as kCancelled, and Run returns.
   const std::atomic<bool>* stop = nullptr;
+  /// Optional: asked just before a job's first attempt starts; true drops the job unstarted
+  /// (no callback; counted in PoolSummary::skipped), e.g. the rest of a pairing a sequential
+  /// test has decided. Jobs already running, and their retries, are not affected.
+  std::function<bool(const WorkerJob& job)> skip;
 };
 
 struct PoolSummary {
@@ -91,6 +95,7 @@ struct PoolSummary {
   int failed = 0;
   int cancelled = 0;
   int not_started = 0;   ///< jobs never launched because of the stop flag
+  int skipped = 0;       ///< jobs dropped unstarted by the `skip` hook
   bool stopped = false;  ///< the stop flag ended the run
 };
 

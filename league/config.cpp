@@ -71,9 +71,12 @@ bool ValidAgentName(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> LeagueConfigKeys() {
-  return {"name",    "agents", "format", "challenger", "games_per_pairing", "half_seconds",
-          "profile", "seed",   "self_play", "jobs",  "game_deadline_s",   "retries",
-          "worker"};
+  std::vector<std::string> keys = {
+      "name",    "agents", "format",    "challenger", "games_per_pairing", "half_seconds",
+      "profile", "seed",   "self_play", "jobs",       "game_deadline_s",   "retries",
+      "worker"};
+  for (auto& key : SprtKeys()) keys.push_back(std::move(key));
+  return keys;
 }
 
 std::vector<std::string> CheckLeagueConfig(const LeagueConfig& c) {
@@ -187,6 +190,7 @@ LeagueConfig LoadLeagueConfig(const core::Document& doc) {
   attempt([&] {
     if (doc.Has("worker")) c.worker = doc.GetString("worker");
   });
+  attempt([&] { c.sprt = LoadSprtSettings(doc); });
   for (const auto& key : doc.Keys()) {
     if (doc.Find(key)->consumed) continue;
     problems.push_back(fmt::format("{}: unknown key `{}`{}; accepted keys: {}", Origin(doc, key),
@@ -227,6 +231,7 @@ std::string SaveLeagueConfig(const LeagueConfig& c) {
                      core::FormatValue(core::FieldValue(c.game_deadline_s)));
   out += fmt::format("retries = {}\n", c.retries);
   out += fmt::format("worker = \"{}\"\n", c.worker);
+  out += SaveSprtSettings(c.sprt);
   return out;
 }
 

@@ -13,12 +13,14 @@
 //   seed = 1
 //   # optional: jobs = 0 (cores), game_deadline_s = 3600, retries = 2, self_play = false,
 //   #           worker = "" (this executable)
+//   # optional: a [sprt] table (league/sprt_config.h) stops each pairing by a sequential test
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "core/fields.h"
+#include "league/sprt_config.h"
 
 namespace league {
 
@@ -39,6 +41,7 @@ struct LeagueConfig {
   double game_deadline_s = 3600.0;     ///< wall-clock limit of one game attempt [s]
   int retries = 2;                     ///< extra attempts after an infrastructure failure
   std::string worker;                  ///< worker executable; empty: this holowalk executable
+  SprtSettings sprt;                   ///< sequential stopping of pairings ([sprt]; off if absent)
 };
 
 /// Every key a league file may hold (for did-you-mean).

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -11,6 +12,7 @@
 #include "core/text.h"
 #include "core/worker_pool.h"
 #include "league/game_record.h"
+#include "league/sprt.h"
 #include "league/standings.h"
 
 namespace league {
@@ -71,11 +73,14 @@ class Session {
   }
 
   RunSummary Run() {
-    const std::vector<ScheduledGame> to_play = store_.ToPlay();
+    StartSprt();
+    const std::vector<ScheduledGame> to_play = WithoutFinishedPairings(store_.ToPlay());
     const StoreCounts before = store_.Counts();
+    const std::size_t dropped = static_cast<std::size_t>(before.scheduled - before.finished()) -
+                                to_play.size();
     core::ProgressPrinter progress(
-        log_, core::Progress(static_cast<std::size_t>(before.scheduled),
-                             static_cast<std::size_t>(before.scheduled) - to_play.size(),
+        log_, core::Progress(static_cast<std::size_t>(before.scheduled) - dropped,
+                             static_cast<std::size_t>(before.finished()),
                              core::ProgressPrinter::SteadyClock()()),
         core::ProgressPrinter::SteadyClock(), options_.progress_interval_s);
     progress_ = &progress;
@@ -91,8 +96,10 @@ class Session {
               : std::string("no limit on running tasks"),
           results_dir, store_.path());
     } else {
-      log_ << fmt::format("League \"{}\": {} games scheduled, {} to play, {} at once ({})\n",
+      log_ << fmt::format("League \"{}\": {} games scheduled, {} to play{}, {} at once ({})\n",
                           info_.config.name, before.scheduled, to_play.size(),
+                          sprt() ? " at most (each pairing stops when its sequential test decides)"
+                                 : "",
                           core::WorkerPool(PoolConfig(1)).jobs(), store_.path());
     }
 
@@ -193,10 +200,16 @@ class Session {
     } else {
       core::WorkerPoolConfig pool_config = PoolConfig(options_.max_attempts);
       pool_config.record_problem = record_problem;
+      if (sprt()) {
+        pool_config.skip = [&](const core::WorkerJob& job) {
+          return finished_pairings_.count(by_tag.at(job.tag)->pairing) > 0;
+        };
+      }
       core::WorkerPool pool(pool_config);
       ps = pool.Run(jobs, on_result);
     }
     summary_.cancelled += ps.not_started;
+    summary_.skipped += ps.skipped;
     if (ps.stopped) summary_.interrupted = true;
     if (Stopped()) {
       summary_.interrupted = true;
@@ -213,6 +226,40 @@ class Session {
 
  private:
   bool Stopped() const { return options_.stop && options_.stop->load(); }
+  bool sprt() const { return info_.config.sprt.enabled; }
+
+  // The sequential tests as the stored games give them; those already finished are reported.
+  void StartSprt() {
+    if (!sprt()) return;
+    tests_ = EvaluateSprt(info_.config, rows_);
+    StoreSprt(store_, tests_);
+    for (const auto& t : tests_) {
+      if (!t.finished()) continue;
+      finished_pairings_.insert(t.pairing);
+      log_ << SprtLine(t, info_.config.sprt.hypotheses()) << "\n";
+    }
+  }
+
+  std::vector<ScheduledGame> WithoutFinishedPairings(std::vector<ScheduledGame> games) const {
+    std::erase_if(games, [&](const ScheduledGame& g) { return finished_pairings_.count(g.pairing) > 0; });
+    return games;
+  }
+
+  // After a result of pairing `pairing`: the test again; a new state is stored, a decision logged.
+  void UpdateSprt(int pairing) {
+    if (!sprt() || finished_pairings_.count(pairing)) return;
+    for (auto& t : tests_) {
+      if (t.pairing != pairing) continue;
+      PairingTest now = EvaluatePairing(info_.config.sprt.hypotheses(), pairings_[pairing], rows_);
+      if (now == t) return;
+      t = now;
+      StoreSprt(store_, {t});
+      if (t.finished()) {
+        finished_pairings_.insert(pairing);
+        log_ << SprtLine(t, info_.config.sprt.hypotheses()) << "\n";
+      }
+    }
+  }
 
   // Empty when `record` is a valid record answering `game`, else why it is not.
   std::string RecordProblem(const ScheduledGame& game, std::string_view record) const {
@@ -256,6 +303,7 @@ class Session {
       log_ << fmt::format("Failed {} after {} attempts: {}\n", head, result.attempts, result.error);
     }
     ++stored_;
+    UpdateSprt(g.pairing);
     if (progress_) progress_->Add();
     if (options_.standings_every > 0 && stored_ % options_.standings_every == 0) {
       std::int64_t finished = 0;
@@ -274,6 +322,8 @@ class Session {
   core::ProgressPrinter* progress_ = nullptr;
   RunSummary summary_;
   std::int64_t stored_ = 0;
+  std::vector<PairingTest> tests_;     ///< sequential tests (leagues with [sprt])
+  std::set<int> finished_pairings_;    ///< decided or at the cap: no new game starts
 };
 
 }  // namespace
@@ -291,6 +341,10 @@ RunSummary RunLeague(LeagueStore& store, const RunOptions& options, std::ostream
   if (options.worker.empty()) throw core::UsageError("no worker executable given for the games");
   if (options.backend != kBackendLocal && options.backend != kBackendSlurm)
     throw core::UsageError("--backend {} is not accepted; accepted: local, slurm", options.backend);
+  if (options.backend == kBackendSlurm && store.Info().config.sprt.enabled)
+    throw core::UsageError(
+        "--backend slurm does not run leagues with a sequential test ([sprt] or --sprt) in this "
+        "version: an array job submits every game at once; use --backend local");
   if (options.backend == kBackendSlurm && options.task_runner.empty())
     throw core::UsageError("the Slurm back-end needs the holowalk executable for its tasks");
   return Session(store, options, log).Run();

@@ -57,6 +57,7 @@ struct RunSummary {
   std::int64_t aborted = 0;
   std::int64_t failed = 0;
   std::int64_t cancelled = 0;  ///< in flight or not started when the stop flag was set
+  std::int64_t skipped = 0;    ///< not started: their pairing's sequential test had finished
   bool interrupted = false;
   StoreCounts counts;        ///< the whole store afterwards
 };

@@ -64,8 +64,29 @@ CREATE TABLE slurm_task (
 CREATE INDEX slurm_task_game ON slurm_task (game_id);
 )sql";
 
-constexpr core::Migration kMigrations[] = {{1, kSchemaV1}, {2, kSchemaV2}};
-constexpr int kSchemaVersion = 2;
+// Version 3: the sequential test of each pairing of a league with [sprt] (league/sprt.h), as of
+// its last counted pair: kept current as results arrive, so `league status` and reports show a
+// decision without recomputing it, and a resume checks its recomputation against it.
+constexpr const char* kSchemaV3 = R"sql(
+CREATE TABLE sprt (
+  pairing INTEGER PRIMARY KEY,
+  agent_a TEXT NOT NULL,
+  agent_b TEXT NOT NULL,
+  outcome TEXT NOT NULL CHECK (outcome IN ('running', 'H0', 'H1', 'cap')),
+  pairs_counted INTEGER NOT NULL,
+  pairs_aborted INTEGER NOT NULL,
+  pairs_scheduled INTEGER NOT NULL,
+  llr REAL NOT NULL,
+  lower_bound REAL NOT NULL,
+  upper_bound REAL NOT NULL,
+  mean REAL NOT NULL,
+  variance REAL NOT NULL,
+  updated_utc TEXT NOT NULL
+);
+)sql";
+
+constexpr core::Migration kMigrations[] = {{1, kSchemaV1}, {2, kSchemaV2}, {3, kSchemaV3}};
+constexpr int kSchemaVersion = 3;
 
 bool HasLeague(core::Database& db) {
   return db.QueryInt64("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'league'")

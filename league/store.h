@@ -14,6 +14,7 @@
 //   slurm_task (schema 2) every array task the Slurm back-end submitted: job id ("4711_3"),
 //             game id, attempt, submission time; a resume waits for those of games without a
 //             result instead of submitting them again. Stores of schema 1 are upgraded on open.
+//   sprt (schema 3) the sequential test of each pairing of a league with [sprt] (league/sprt.h)
 
 #include <cstdint>
 #include <optional>

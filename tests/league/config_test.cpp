@@ -140,3 +140,22 @@ TEST_CASE("every shipped league file loads") {
   }
   CHECK(files >= 3);
 }
+
+TEST_CASE("an [sprt] table loads through its field list and reads back unchanged") {
+  const std::string text = std::string(kGood) +
+                           "\n[sprt]\nd0_goals = -0.1\nd1_goals = 0.4\nalpha = 0.05\nbeta = 0.1\n";
+  const auto c = league::LoadLeagueConfig(core::Document::ParseToml(text, "x.toml"));
+  CHECK(c.sprt.enabled);
+  CHECK(c.sprt.d0_goals == -0.1);
+  CHECK(c.sprt.d1_goals == 0.4);
+  CHECK(c.sprt.beta == 0.1);
+  const std::string saved = league::SaveLeagueConfig(c);
+  CHECK_THAT(saved, Catch::Contains("[sprt]"));
+  const auto back = league::LoadLeagueConfig(core::Document::ParseToml(saved, "saved"));
+  CHECK(back.sprt == c.sprt);
+  CHECK(league::SaveLeagueConfig(back) == saved);
+  // Without the table the canonical form has none, so older stores keep their config hash.
+  const auto plain = league::LoadLeagueConfig(core::Document::ParseToml(kGood, "x.toml"));
+  CHECK_FALSE(plain.sprt.enabled);
+  CHECK(league::SaveLeagueConfig(plain).find("sprt") == std::string::npos);
+}
