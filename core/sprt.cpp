@@ -35,10 +35,11 @@ std::string_view SprtDecisionName(SprtDecision decision) {
 }
 
 double SprtLlr(std::size_t n, double mean, double variance, double d0, double d1) {
-  if (n <= 2) return 0.0;
-  const double s0 = std::max(variance + (mean - d0) * (mean - d0), kSprtSquareFloor);
-  const double s1 = std::max(variance + (mean - d1) * (mean - d1), kSprtSquareFloor);
-  return 0.5 * static_cast<double>(n - 2) * std::log(s0 / s1);
+  if (n <= kSprtVarianceDivisorOffset) return 0.0;
+  const double m2 = variance * static_cast<double>(n);
+  const double v =
+      std::max(m2 / static_cast<double>(n - kSprtVarianceDivisorOffset), kSprtVarianceFloor);
+  return static_cast<double>(n) * (d1 - d0) * (2.0 * mean - d0 - d1) / (2.0 * v);
 }
 
 SequentialTest::SequentialTest(SprtHypotheses hypotheses) : hypotheses_(hypotheses) {

@@ -7,20 +7,26 @@
 //
 // Model (documented choice, checked by simulation in tests/core/sprt_test.cpp): goal
 // differences are discrete, bounded in practice and skewed when goals are rare, so no exact
-// likelihood is assumed. The pair means are treated as normal with an unknown variance, which is
-// integrated out (flat prior on the variance); the log Bayes factor of mu = d1 against mu = d0 is
-//   LLR = ((n - 2) / 2) ln(S0 / S1),   Sj = (1/n) sum_i (x_i - dj)^2   (0 for n <= 2),
-// the mean squared distance of the pair means from each hypothesis. It is the generalised SPRT
-// (the variance maximised out gives n / 2 in place of (n - 2) / 2) with a small-sample
-// correction: simulated pairings of 10 to 80 pairs made the plug-in form
-// n (d1 - d0) (2 xbar - d0 - d1) / (2 v) (fishtest's approximation for thousands of games) err
-// 12-16% of the time for a nominal 5%, the n / 2 form 5.5-7%, this one at most the nominal rate.
-// A pair mean moves in steps of a half goal and the first pairs of a close pairing are often all
-// ties, which would make an Sj zero and the LLR infinite; each Sj is therefore floored at
-// kSprtSquareFloor (a quarter goal squared), and no decision is taken before kSprtMinimumPairs
-// pairs. The test stops at the first pair where LLR <= log(beta / (1 - alpha)) (H0 accepted) or
-// LLR >= log((1 - beta) / alpha) (H1 accepted), Wald's bounds. A cap (the schedule's pairs)
-// ends an undecided test; the LLR reached is reported with its bounds.
+// likelihood is assumed. The pair means are treated as normal, and the LLR is the normal one of
+// mu = d1 against mu = d0 with the variance estimated from the sample (fishtest's GSPRT
+// approximation),
+//   LLR = n (d1 - d0) (2 xbar - d0 - d1) / (2 v),   v = sum_i (x_i - xbar)^2 / (n - 5),
+// with a larger divisor than the usual n or n - 1: the precision n / sum (x - xbar)^2 is biased
+// upwards in small samples (E[1 / chi^2_k] = 1 / (k - 2)), so early LLRs run too far and
+// decide too soon. In simulated pairings (Poisson goals of 0.1 to 1.0 a side per game, H0 <= 0,
+// H1 >= 0.3, 10 to 80 pairs) the divisor n erred up to 12-16% of the time for a nominal 5%,
+// n - 1 about 6-8%, n - 5 at most the nominal rate. Two alternatives were rejected: the
+// generalised likelihood ratio with the variance maximised out under each hypothesis,
+// (n / 2) ln(S0 / S1) with Sj the mean squared distance from dj, keeps its error rates but has
+// almost no power when the truth is far beyond d1 (a +5 goal difference left it undecided after
+// 20 pairs), and a pentanomial / empirical-likelihood model needs regularising for pair means
+// that take many values. A pair mean moves in steps of a half goal and the first pairs of a
+// close pairing are often all ties, which would make v zero and the LLR infinite; v is
+// therefore floored at kSprtVarianceFloor (a quarter goal squared), and no decision is taken
+// before kSprtMinimumPairs pairs. The test stops at the first pair where
+// LLR <= log(beta / (1 - alpha)) (H0 accepted) or LLR >= log((1 - beta) / alpha) (H1
+// accepted), Wald's bounds. A cap (the schedule's pairs) ends an undecided test; the LLR reached
+// is reported with its bounds.
 
 #include <cstddef>
 #include <string>
@@ -28,10 +34,12 @@
 
 namespace core {
 
-/// Floor of the mean squared distances S0, S1 [(goals per game)^2]: (0.25 goal)^2.
-inline constexpr double kSprtSquareFloor = 0.0625;
+/// Floor of the variance estimate of a pair mean [(goals per game)^2]: (0.25 goal)^2.
+inline constexpr double kSprtVarianceFloor = 0.0625;
+/// The variance estimate's divisor is n - kSprtVarianceDivisorOffset.
+inline constexpr std::size_t kSprtVarianceDivisorOffset = 5;
 /// No decision before this many pairs (the variance needs a few observations).
-inline constexpr std::size_t kSprtMinimumPairs = 5;
+inline constexpr std::size_t kSprtMinimumPairs = 8;
 
 struct SprtHypotheses {
   double d0 = 0.0;     ///< H0: mean goal difference per game <= d0
@@ -54,8 +62,8 @@ enum class SprtDecision { kContinue, kAcceptH0, kAcceptH1 };
 std::string_view SprtDecisionName(SprtDecision decision);
 
 /// The test's log-likelihood ratio of n pair means with mean `mean` and (divisor-n) variance
-/// `variance`: ((n - 2) / 2) ln(S0 / S1), S_j = variance + (mean - d_j)^2 floored at
-/// kSprtSquareFloor; 0 for n <= 2.
+/// `variance`: n (d1 - d0) (2 mean - d0 - d1) / (2 v), v = n variance / (n - 5) floored at
+/// kSprtVarianceFloor; 0 for n <= 5.
 double SprtLlr(std::size_t n, double mean, double variance, double d0, double d1);
 
 struct SprtState {

@@ -79,61 +79,63 @@ TEST_CASE("Wald's bounds and the LLR match hand-computed values", "[sprt]") {
   const core::SprtBounds c = core::WaldBounds(0.05, 0.10);
   CHECK(c.lower == Approx(std::log(0.10 / 0.95)));
   CHECK(c.upper == Approx(std::log(0.90 / 0.05)));
-  // n = 10, mean 0.2, variance 0.5: S0 = 0.54, S1 = 0.51, LLR = ((10 - 2) / 2) ln(0.54 / 0.51).
-  CHECK(core::SprtLlr(10, 0.2, 0.5, 0.0, 0.3) == Approx(0.2286336553597945).epsilon(1e-12));
+  // n = 10, mean 0.2, variance (divisor n) 0.5: sum of squares 5, v = 5 / (10 - 5) = 1,
+  // LLR = 10 * 0.3 * (0.4 - 0.3) / 2 = 0.15.
+  CHECK(core::SprtLlr(10, 0.2, 0.5, 0.0, 0.3) == Approx(0.15).epsilon(1e-12));
   // Symmetric: a mean halfway between the hypotheses is no evidence either way.
   CHECK(core::SprtLlr(50, 0.15, 0.4, 0.0, 0.3) == Approx(0.0).margin(1e-12));
   CHECK(core::SprtLlr(0, 1.0, 0.0, 0.0, 0.3) == 0.0);
-  CHECK(core::SprtLlr(2, 1.0, 0.0, 0.0, 0.3) == 0.0);  // the variance uses up two pairs
-  // Both squared distances below the floor: no evidence.
+  CHECK(core::SprtLlr(5, 1.0, 0.3, 0.0, 0.3) == 0.0);  // divisor n - 5: undefined below 6 pairs
+  // Zero variance is floored at 0.0625: 20 * 0.2 * (0.2 - 0.2) / ... = 0 at the midpoint, and
+  // 20 * 0.3 * (1.0 - 0.3) / (2 * 0.0625) = 33.6 at mean 0.5.
   CHECK(core::SprtLlr(20, 0.1, 0.0, 0.0, 0.2) == Approx(0.0).margin(1e-12));
+  CHECK(core::SprtLlr(20, 0.5, 0.0, 0.0, 0.3) == Approx(33.6));
 }
 
 TEST_CASE("a sequence of pair means decides where the hand computation says", "[sprt]") {
-  const std::vector<double> pairs = {1, 0, 0.5, -0.5, 1, 1.5, 0, 1, 1, 0.5, 1.5, 1, 1, 1, 1, 1};
-  // LLR after each pair (mean and divisor-n variance by hand, S_j = v + (mean - d_j)^2,
-  // LLR = ((n - 2) / 2) ln(S0 / S1)); past ln 19 = 2.944 first at pair 14.
-  const std::vector<double> llr = {0.0, 0.0, 0.35058967612860475, 0.17435338714477774,
-                                   0.5350124159080983, 0.7962474024995931, 0.9257529891262442,
-                                   1.266374560048019, 1.6109567061110577, 1.9491805054231857,
-                                   2.1472395353678637, 2.4895068639252766, 2.8340398576345405,
-                                   3.18034191416327};
+  const std::vector<double> pairs = {1, 0, 0.5, -0.5, 1, 1.5, 0, 1, 1, 0.5, 1.5, 1, 1, 1};
+  // LLR after each pair (mean and sum of squares by hand, v = SS / (n - 5),
+  // LLR = n * 0.3 * (2 mean - 0.3) / (2 v)); past ln 19 = 2.944 first at pair 12.
+  const std::vector<double> llr = {0, 0, 0, 0, 0, 0.288, 0.49, 0.9227184466019416,
+                                   1.4695081967213113, 1.9852941176470584, 2.545714285714285,
+                                   3.326896551724137};
   core::SequentialTest test(core::SprtHypotheses{0.0, 0.3, 0.05, 0.05});
   for (std::size_t k = 0; k < llr.size(); ++k) {
     const core::SprtDecision d = test.Add(pairs[k]);
     INFO("pair " << k + 1);
     CHECK(test.state().llr == Approx(llr[k]).epsilon(1e-12));
-    CHECK(d == (k + 1 < 14 ? core::SprtDecision::kContinue : core::SprtDecision::kAcceptH1));
+    CHECK(d == (k + 1 < 12 ? core::SprtDecision::kContinue : core::SprtDecision::kAcceptH1));
   }
-  CHECK(test.state().n == 14);
-  CHECK(test.state().mean == Approx(0.75));
-  CHECK(test.state().variance == Approx(0.3125));
+  CHECK(test.state().n == 12);
+  CHECK(test.state().mean == Approx(0.7083333333333334));
+  CHECK(test.state().variance == Approx(0.3524305555555556));
   // A decision is final: later pairs are not counted.
   CHECK(test.Add(-5.0) == core::SprtDecision::kAcceptH1);
-  CHECK(test.state().n == 14);
+  CHECK(test.state().n == 12);
 }
 
-TEST_CASE("all-tie pairs are floored, not infinite: H0 after 19 pairs", "[sprt]") {
-  // Every pair mean 0: S0 = floor 0.0625, S1 = 0.09; LLR = ((n - 2) / 2) ln(0.0625 / 0.09) =
-  // -0.18232 (n - 2), past ln(0.05 / 0.95) = -2.944 first at n = 19 (18: -2.917).
+TEST_CASE("all-tie pairs are floored, not infinite, and wait for the minimum", "[sprt]") {
+  // Every pair mean 0: v = the floor 0.0625; LLR = n * 0.3 * (0 - 0.3) / (2 * 0.0625) = -0.72 n,
+  // past ln(0.05 / 0.95) = -2.944 from pair 6 on; no decision before pair 8.
   core::SequentialTest test(core::SprtHypotheses{0.0, 0.3, 0.05, 0.05});
   int n = 0;
-  while (test.Add(0.0) == core::SprtDecision::kContinue) ++n;
-  CHECK(n + 1 == 19);
-  CHECK(test.state().llr == Approx(-3.099466465497229).epsilon(1e-12));
+  while (test.Add(0.0) == core::SprtDecision::kContinue) {
+    ++n;
+    if (n >= 6) CHECK(test.state().llr < test.state().bounds.lower);  // it would have decided
+  }
+  CHECK(n + 1 == static_cast<int>(core::kSprtMinimumPairs));
+  CHECK(test.state().llr == Approx(-0.72 * 8));
   CHECK(core::SprtDecisionName(test.state().decision) == "H0");
 }
 
-TEST_CASE("no decision before the minimum number of pairs", "[sprt]") {
-  // H1 >= 5 and every pair +5: S0 = 25, S1 = the floor; from pair 3 on the LLR,
-  // ((n - 2) / 2) ln 400 >= 3.0, is past the upper bound, but the test waits for pair 5.
-  core::SequentialTest test(core::SprtHypotheses{0.0, 5.0, 0.05, 0.05});
-  for (std::size_t k = 1; k < core::kSprtMinimumPairs; ++k) {
-    CHECK(test.Add(5.0) == core::SprtDecision::kContinue);
-    if (k >= 3) CHECK(test.state().llr > test.state().bounds.upper);  // it would have decided
-  }
-  CHECK(test.state().llr == Approx(std::log(400.0)));  // after 4 pairs: ((4 - 2) / 2) ln 400
-  CHECK(test.Add(5.0) == core::SprtDecision::kAcceptH1);
+TEST_CASE("a difference far beyond d1 decides at the minimum", "[sprt]") {
+  // +5 goals per game against H1 >= 0.3 (GoToTarget against Initial in the committed games):
+  // pairs 5, 5.5, 4.5, ...: the variance is small, the LLR large.
+  core::SequentialTest test(core::SprtHypotheses{0.0, 0.3, 0.05, 0.05});
+  const std::vector<double> pairs = {5, 5.5, 4.5, 5, 6, 4, 5, 5.5};
+  for (const double x : pairs) test.Add(x);
+  CHECK(test.state().decision == core::SprtDecision::kAcceptH1);
+  CHECK(test.state().n == 8);
 }
 
 TEST_CASE("bad hypotheses are named", "[sprt]") {

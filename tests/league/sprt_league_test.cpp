@@ -102,7 +102,7 @@ TEST_CASE("an SPRT league stops each pairing when its test decides") {
   for (const auto& [name, t] : tests) {
     INFO(name << ": " << t.dump());
     CHECK((t["outcome"] == "H0" || t["outcome"] == "H1"));
-    CHECK(t["pairs_counted"].get<int>() >= 5);   // the minimum before a decision
+    CHECK(t["pairs_counted"].get<int>() >= 8);   // the minimum before a decision
     CHECK(t["pairs_counted"].get<int>() < 100);  // well before the cap
     const double llr = t["llr"].get<double>();
     CHECK((llr >= t["upper_bound"].get<double>() || llr <= t["lower_bound"].get<double>()));

@@ -110,7 +110,7 @@ TEST_CASE("the pairs report matches hand-computed counts, mean and LOS") {
 
 TEST_CASE("the pairs report replays a sequential test up to the first gap") {
   // Three complete pairs, then the aborted pair (skipped, final), then a gap: 3 pairs counted,
-  // below the minimum of 5, so the test is still running.
+  // below the minimum of 8 (and too few for the variance: LLR 0), so the test is still running.
   const auto r = reports::ComputePairs(Info({"A", "B"}, 10), HandGames(),
                                        core::SprtHypotheses{0.0, 0.3, 0.05, 0.05});
   REQUIRE(r.pairings[0].sprt);
@@ -119,9 +119,8 @@ TEST_CASE("the pairs report replays a sequential test up to the first gap") {
   CHECK(t.pairs_counted == 3);
   CHECK(t.pairs_aborted == 1);
   CHECK(t.state.mean == Approx(0.5));
-  // variance (divisor 3) = 4.5 / 3 = 1.5; S0 = 1.5 + 0.25, S1 = 1.5 + 0.04;
-  // LLR = ((3 - 2) / 2) ln(1.75 / 1.54).
-  CHECK(t.state.llr == Approx(0.5 * std::log(1.75 / 1.54)).epsilon(1e-12));
+  CHECK(t.state.variance == Approx(1.5));  // 4.5 / 3
+  CHECK(t.state.llr == 0.0);
   for (const auto format : {reports::Format::kText, reports::Format::kMarkdown, reports::Format::kCsv,
                             reports::Format::kLatex, reports::Format::kHtml}) {
     const std::string out = reports::RenderPairsReport(format, Info({"A", "B"}, 10), HandGames(),
