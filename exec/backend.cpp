@@ -56,7 +56,8 @@ WorkerPoolConfig LocalPoolConfig(const RunnerConfig& config) {
                           .default_deadline_s = config.default_deadline_s,
                           .max_attempts = std::max(1, config.max_attempts),
                           .record_problem = config.record_problem,
-                          .stop = config.stop};
+                          .stop = config.stop,
+                          .skip = config.skip};
 }
 
 SlurmPoolConfig SlurmPoolConfigFor(const BackendOptions& options, const RunnerConfig& config) {

@@ -53,6 +53,7 @@ struct PoolSummary {
   int failed = 0;
   int cancelled = 0;
   int not_started = 0;   ///< jobs never launched because of the stop flag
+  int skipped = 0;       ///< jobs dropped unstarted by the local pool's `skip` hook
   bool stopped = false;  ///< the stop flag ended the run
 };
 
