@@ -1,4 +1,5 @@
-holowalk_library(reports DEPS holowalk::league)
+# Boost.Process (through Boost.Filesystem) runs gnuplot for the figures.
+holowalk_library(reports DEPS holowalk::league Boost::filesystem)
 
 # The replay viewer page's assets, embedded in the executable at build time (holowalk view works
 # from the built tree with nothing beside it). three.js comes from npm (reports/viewer/

@@ -4,9 +4,12 @@ target_compile_features(holowalk_catch_main PUBLIC cxx_std_20)
 add_custom_target(holowalk_tests)
 
 holowalk_test(core DEPS holowalk::core)
+holowalk_test(exec DEPS holowalk::exec)
 holowalk_test(agent DEPS holowalk::agent)
 holowalk_test(simspark DEPS holowalk::simspark)
 holowalk_test(referee DEPS holowalk::referee)
+# The scenario tests write their courses as text, through the course file loader.
+holowalk_test(protocols DEPS holowalk::protocols holowalk::params)
 holowalk_test(serve DEPS holowalk::serve holowalk::params)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
@@ -15,11 +18,11 @@ holowalk_test(app DEPS holowalk::reports holowalk::simspark)
 
 # Test support programs (not Catch2 tests). fake_worker is a scripted worker process for the
 # worker-pool tests, which find it through HOLOWALK_FAKE_WORKER.
-if(TARGET core_worker_pool_test)
+if(TARGET exec_worker_pool_test)
   add_executable(holowalk_fake_worker support/fake_worker.cpp)
   holowalk_target_defaults(holowalk_fake_worker)
-  add_dependencies(core_worker_pool_test holowalk_fake_worker)
-  target_compile_definitions(core_worker_pool_test PRIVATE
+  add_dependencies(exec_worker_pool_test holowalk_fake_worker)
+  target_compile_definitions(exec_worker_pool_test PRIVATE
     HOLOWALK_FAKE_WORKER="$<TARGET_FILE:holowalk_fake_worker>")
 endif()
 
@@ -36,6 +39,13 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
     target_compile_definitions(league_${stem} PRIVATE
       HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
   endforeach()
+endif()
+
+# The real-server test runs `holowalk speed --server` (simspark tests do not otherwise need the
+# executable) and scripts/simspark-local.
+if(TARGET simspark_real_server_test)
+  add_dependencies(simspark_real_server_test holowalk)
+  target_link_libraries(simspark_real_server_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
 # The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
