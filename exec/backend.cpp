@@ -52,12 +52,14 @@ std::string ResultsDir(const BackendOptions& options, const std::string& db_path
 }
 
 WorkerPoolConfig LocalPoolConfig(const RunnerConfig& config) {
-  return WorkerPoolConfig{.jobs = config.jobs,
-                          .default_deadline_s = config.default_deadline_s,
-                          .max_attempts = std::max(1, config.max_attempts),
-                          .record_problem = config.record_problem,
-                          .stop = config.stop,
-                          .skip = config.skip};
+  WorkerPoolConfig c;
+  c.jobs = config.jobs;
+  c.default_deadline_s = config.default_deadline_s;
+  c.max_attempts = std::max(1, config.max_attempts);
+  c.record_problem = config.record_problem;
+  c.stop = config.stop;
+  c.skip = config.skip;
+  return c;
 }
 
 SlurmPoolConfig SlurmPoolConfigFor(const BackendOptions& options, const RunnerConfig& config) {

@@ -239,14 +239,16 @@ class Session {
 
   // What the league asks of its back-end: the games' deadline and retries, the stop flag.
   exec::RunnerConfig RunnerConfigFor(const std::string& results_dir) const {
-    return exec::RunnerConfig{.jobs = options_.jobs,
-                              .default_deadline_s = options_.game_deadline_s,
-                              .max_attempts = options_.max_attempts,
-                              .stop = options_.stop,
-                              .job_name = "holowalk-league",
-                              .key_prefix = kGameKeyPrefix,
-                              .results_dir = results_dir,
-                              .status = [this](const std::string& line) { log_ << line << "\n"; }};
+    exec::RunnerConfig c;
+    c.jobs = options_.jobs;
+    c.default_deadline_s = options_.game_deadline_s;
+    c.max_attempts = options_.max_attempts;
+    c.stop = options_.stop;
+    c.job_name = "holowalk-league";
+    c.key_prefix = kGameKeyPrefix;
+    c.results_dir = results_dir;
+    c.status = [this](const std::string& line) { log_ << line << "\n"; };
+    return c;
   }
 
   // Slurm: wait for the tasks an earlier session submitted, and store every new submission's
