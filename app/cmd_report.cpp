@@ -2,7 +2,7 @@
 // (DESIGN 6.2, 6.5, 9): cross, record and games read a league store; speeds reads the speed
 // campaigns of `holowalk speed --db` (Table 2); learning reads one or more `holowalk learn`
 // stores (Figure 4, Figure 5 with --weights, as SVG drawn by gnuplot; or the numbers);
-// fidelity compares two league stores of the same games, one fast and one faithful (issue 6).
+// fidelity compares two league stores of the same games, one fast and one faithful (DESIGN 4's fidelity suite, game part).
 
 #include <filesystem>
 #include <fstream>

@@ -126,8 +126,8 @@ agent::walk::WalkParams ApplyCandidate(const Task& task, const agent::walk::Walk
 std::vector<double> CandidateVector(const Task& task, const agent::walk::WalkParams& walk);
 
 /// A parameter of a candidate that lies at (within `margin` of the range from) one of its
-/// task bounds: a sign that the optimum may lie beyond it (session 4 found every set learned
-/// within the first bounds on one).
+/// task bounds: a sign that the optimum may lie beyond it (every set learned within bounds v1
+/// sat on one).
 struct BoundContact {
   std::string key;
   double value = 0;

@@ -91,7 +91,7 @@ Course LoadCourse(const std::string& name_or_path);
 
 // --- the task agent (movement policies and set switching for single-robot tasks) ---------------
 //
-// NOTE for the lead: this is a small, self-contained stand-in for agent/behavior's movement
+// Note: this is a small, self-contained stand-in for agent/behavior's movement
 // policies and Final's switching (DESIGN 5), written for the learning tasks so they do not
 // depend on the soccer behaviour while it is being written. Merge it with agent/behavior later.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The push-recovery protocol (issue 4's acceptance check): one robot walks on a walk set, a
+// The push-recovery protocol (the walk's acceptance check): one robot walks on a walk set, a
 // horizontal force on its torso topples it forwards or backwards, and the world watches whether
 // its walker gets up with joint commands alone and stands again: torso centre above 0.3 m and
 // its up axis above 0.8 in z, without a break, for 1 s, within 10 s of the push. The walker

@@ -74,7 +74,7 @@ Eigen::Vector3d DriveBallStartPose(const DriveBallConfig& config);
 /// One driveBallToGoal2 run from the pose `config.seed` draws.
 DriveBallResult RunDriveBall(const DriveBallConfig& config, const TaskWalkSets& sets);
 
-/// NOTE for the lead: a deliberately simple dribbling behaviour for the positioning task (to be
+/// Note: a deliberately simple dribbling behaviour for the positioning task (to be
 /// merged with agent/behavior/dribble.*): get behind the ball on the ball-goal line (going
 /// round it on the near side when in front of it, facing the ball within 1 m), then walk
 /// through it toward the goal at full speed, facing the goal.

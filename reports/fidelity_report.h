@@ -1,5 +1,5 @@
 #pragma once
-// The fidelity report, game part (issue 6; DESIGN 6.5): do the fast and the faithful physics
+// The fidelity report, game part (DESIGN 4 and 6.5): do the fast and the faithful physics
 // profiles agree on games? Two league stores (`holowalk league run`), one per profile, are
 // matched game by game on (left agent, right agent, seed, half seconds); only games that are ok
 // in both count. For each metric (total goals per game, goal difference left minus right per

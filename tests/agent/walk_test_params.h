@@ -73,7 +73,7 @@ inline agent::walk::WalkParams PosT0() {
   return p;
 }
 
-// DynamicRewards as learned on course v2 with a free heading (session 3, 50 generations;
+// DynamicRewards as learned on course v2 with a free heading (2026-12-13, 50 generations;
 // params/sets/dynamicRewards.toml of commit c4c9a64): one fixed sideways command turns it by
 // about 40 degrees in 10 s, so it shows whether a policy holds the heading.
 inline agent::walk::WalkParams TurningDynamicRewards() {

@@ -1,4 +1,4 @@
-// Issue 5's checks on the committed learned parameter sets (params/sets/*.toml whose source is a
+// The checks on the committed learned parameter sets (params/sets/*.toml whose source is a
 // `holowalk learn` store under runs/learn/):
 // - each set is exactly the best candidate its store recorded, written into the task's start set;
 // - re-evaluating that candidate on its task (the task text stored with the run, so a later edit
@@ -64,7 +64,7 @@ std::string WithWalk(params::ParameterSet set, const agent::walk::WalkParams& wa
 TEST_CASE("every learned set is its store's best candidate and re-evaluates to its fitness",
           "[params][learn][learned]") {
   const auto sets = LearnedSets();
-  // The shipped sets of the paper's agents (issue 5) come from committed stores.
+  // The shipped sets of the paper's agents come from committed stores.
   REQUIRE(!sets.empty());
   for (const auto& learned : sets) {
     CAPTURE(learned.set.meta.name, learned.store.string());
@@ -194,7 +194,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
           "[params][learned][speed]") {
   // `holowalk speed --hold-heading`: the walk is steered every cycle (direction and heading),
   // so the heading stays within a few degrees and the walk stays on its line, where one fixed
-  // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk, session 3).
+  // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk on course v2).
   for (const auto& learned : LearnedSets()) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
       referee::SpeedTrialConfig c;
@@ -205,7 +205,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
       const auto held = referee::RunSpeedTrial(c, learned.set.walk);
       CAPTURE(learned.set.meta.name, direction, held.turned_deg, held.drift_m, held.speed_m_s);
       // Heading corrections can upset a walk learned without them (DynamicRewards forward and
-      // FaceForward backward fall in some trials; the issue 5 notes): a fallen trial says
+      // FaceForward backward fall in some trials; runs/learn/README.md): a fallen trial says
       // nothing about the heading. The soccer agents' course v1 sets do not fall.
       const std::string name = learned.set.meta.name;
       if (name == "goToTarget" || name == "sprint" || name == "positioning") CHECK_FALSE(held.fell());
@@ -222,7 +222,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
 
 TEST_CASE("the shipped sets show the Table 2 patterns that hold here (fast: 4 x 10 s)",
           "[params][learned][speed]") {
-  // Issue 5's done-when, on fewer trials than runs/speeds/measure's 20 (the speeds' standard
+  // The learned sets' acceptance checks, on fewer trials than runs/speeds/measure's 20 (the speeds' standard
   // errors there are at most 0.004 m/s). The dynamic-reward sets' balance (fastest / slowest
   // at most 1.3) does not hold in this world (runs/learn/analysis/README.md): reported, not
   // checked.

@@ -1,4 +1,4 @@
-// Issue 4's acceptance checks for the `initial` set in holowalk's world, both physics
+// The acceptance checks for the `initial` set in holowalk's world, both physics
 // profiles: it walks 20 s in every direction and turns in place without falling (19 of 20
 // seeds), a robot pushed over while walking stands again within 10 s (9 of 10 each way), and
 // the fidelity suite's walk-speed part (fast against faithful within 10% in every direction). The CI variants run

@@ -1,4 +1,4 @@
-# Session 4: course fitness of the dynamicRewards set with max_step_x reduced (forward slowed
+# Bounds v2 (2026-12-13): course fitness of the dynamicRewards set with max_step_x reduced (forward slowed
 # toward the sideways speed), under the run's final weights, 12 seeds each.
 # Run from the repository root (after scripts/setup): python3 runs/learn/analysis/balance_experiment.py
 import re, json, subprocess, statistics, sys

@@ -1,4 +1,4 @@
-# Session 4: forward, backward and sideways speed (fast, 10 s, 6 trials) of the dynamicRewards
+# Bounds v2 (2026-12-13): forward, backward and sideways speed (fast, 10 s, 6 trials) of the dynamicRewards
 # set with max_step_x_mm changed (everything else as learned): sideways does not depend on it.
 # Run from the repository root: python3 runs/learn/analysis/decoupling.py
 import re, json, subprocess

@@ -1,4 +1,4 @@
-# Session 4: is the sideways cap the leg IK's reach? dynamicRewards set, left 10 s, 4 trials, fast:
+# Bounds v2 (2026-12-13): is the sideways cap the leg IK's reach? dynamicRewards set, left 10 s, 4 trials, fast:
 # (a) as learned, step_y sweep; (b) torso lower; (c) the IK's leg dimensions set to the simulated
 # Nao's (thigh 120, tibia 100, hips 110 mm apart) instead of the real Nao's (100, 102.75, 100).
 # Run from the repository root (after scripts/setup): python3 runs/learn/analysis/reach_test.py

@@ -1,4 +1,4 @@
-# Session 4: sideways speed (left, 10 s, 4 trials, fast) of the dynamicRewards set over a grid of
+# Bounds v2 (2026-12-13): sideways speed (left, 10 s, 4 trials, fast) of the dynamicRewards set over a grid of
 # phase_length_s x max_step_y_mm (everything else as learned); prints speed and falls.
 # Run from the repository root (after scripts/setup): python3 runs/learn/analysis/sideways_map.py
 import re, json, subprocess, sys
