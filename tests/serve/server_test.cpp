@@ -136,7 +136,7 @@ TEST_CASE("serve: two teams get sides and hear labels name the speaker's team", 
   const auto heard = listener.get();
   CHECK(r.agents == 2);
   CHECK(r.play_mode == agent::PlayMode::kBeforeKickOff);
-  // The speaker got the lowest free number on the left; the listener #3 on the right.
+  // The speaker (unum 0) got the lowest free number; the listener asked for #3.
   simspark::PerceptTracker talker, hearer;
   for (const auto& m : said) talker.Complete(simspark::ReadPerceptors(m));
   bool heard_label = false;
@@ -149,9 +149,11 @@ TEST_CASE("serve: two teams get sides and hear labels name the speaker's team", 
       heard_label = heard_label || p.hear_teams[i] == "Talkers";
     }
   }
-  CHECK(talker.side() == agent::Side::kLeft);
+  // The team that sent init first is left; under load either agent may be first.
+  REQUIRE(talker.side());
+  REQUIRE(hearer.side());
+  CHECK(*talker.side() != *hearer.side());
   CHECK(talker.unum() == 1);
-  CHECK(hearer.side() == agent::Side::kRight);
   CHECK(hearer.unum() == 3);
   CHECK(heard_label);
   // Every world percept has the 22 joints, SimSpark's time step and the score.
