@@ -92,11 +92,30 @@ class PerceptorReader {
             Number(pol[3], "a polar vertical angle")};
   }
 
-  agent::Polar OnePol(const Sexp& item) const {
+  // rcssserver3d sends (pol nan nan nan) for what its vision could not place (a line whose
+  // clipped end is degenerate, seen in 0.7.1 games several times a minute): the item is not
+  // seen this cycle. Only the literal nan of all three values reads so; any other value that is
+  // not a finite number stays a MessageError.
+  static bool IsNan(const Sexp& atom) {
+    if (!atom.is_atom()) return false;
+    std::string_view t = atom.text();
+    if (!t.empty() && (t.front() == '-' || t.front() == '+')) t.remove_prefix(1);
+    return t.size() == 3 && (t[0] | 0x20) == 'n' && (t[1] | 0x20) == 'a' && (t[2] | 0x20) == 'n';
+  }
+
+  std::optional<agent::Polar> SeenPol(const Sexp& pol) const {
+    if (pol.head() == "pol" && pol.size() == 4 && IsNan(pol[1]) && IsNan(pol[2]) && IsNan(pol[3]))
+      return std::nullopt;
+    return Pol(pol);
+  }
+
+  std::optional<agent::Polar> OnePol(const Sexp& item) const {
     if (item.size() != 2 || !item[1].is_list())
       Fail(item, fmt::format("({} ...) must hold one (pol d h v)", item.head()));
-    return Pol(item[1]);
+    return SeenPol(item[1]);
   }
+
+  void Unseen(std::string_view where) { out_.skipped.push_back(fmt::format("{} (pol nan)", where)); }
 
   void Perceptor(const Sexp& p) {
     const std::string_view name = p.head();
@@ -182,12 +201,19 @@ class PerceptorReader {
       if (name.empty()) Fail(item, "expected a named item in (See ...)");
       if (name == "B") {
         v.ball = OnePol(item);
+        if (!v.ball) Unseen("See B");
       } else if (name == "P") {
         v.players.push_back(Player(item));
       } else if (name == "L") {
         if (item.size() != 3 || !item[1].is_list() || !item[2].is_list())
           Fail(item, "(L ...) must hold two (pol d h v)");
-        v.lines.push_back({Pol(item[1]), Pol(item[2])});
+        const auto a = SeenPol(item[1]);
+        const auto b = SeenPol(item[2]);
+        if (a && b) {
+          v.lines.push_back({*a, *b});
+        } else {
+          Unseen("See L");
+        }
       } else if (!Landmark(item, v)) {
         out_.skipped.push_back(fmt::format("See {}", name));
       }
@@ -195,10 +221,11 @@ class PerceptorReader {
     out_.percept.vision = std::move(v);
   }
 
-  bool Landmark(const Sexp& item, agent::Vision& v) const {
+  bool Landmark(const Sexp& item, agent::Vision& v) {
     for (int i = 0; i < agent::kNumLandmarks; ++i) {
       if (agent::kLandmarkNames[static_cast<size_t>(i)] == item.head()) {
         v.landmarks[static_cast<size_t>(i)] = OnePol(item);
+        if (!v.landmarks[static_cast<size_t>(i)]) Unseen(fmt::format("See {}", item.head()));
         return true;
       }
     }
@@ -226,10 +253,11 @@ class PerceptorReader {
     return player;
   }
 
-  bool Part(const Sexp& e, agent::SeenPlayer& player) const {
+  bool Part(const Sexp& e, agent::SeenPlayer& player) {
     for (int i = 0; i < agent::kNumBodyParts; ++i) {
       if (kPartNames[static_cast<size_t>(i)] == e.head()) {
         player.parts[static_cast<size_t>(i)] = OnePol(e);
+        if (!player.parts[static_cast<size_t>(i)]) Unseen(fmt::format("P {}", e.head()));
         return true;
       }
     }

@@ -15,8 +15,11 @@
 //   (hear T self|DIR MSG)  (2011)  or  (hear TEAM T self|DIR MSG)  (0.6.7 on)
 //                                           -> heard
 // Perceptors and vision items holowalk has no place for (a toe's joint and FRP, mypos, an
-// unknown name) are skipped and listed in PerceptorMessage::skipped. A known perceptor with a
-// wrong shape or a bad value is a simspark::MessageError naming the byte offset and an excerpt.
+// unknown name) are skipped and listed in PerceptorMessage::skipped. A vision item the server
+// sends as (pol nan nan nan), which rcssserver3d does for what it cannot place (a line's
+// degenerate end, several times a minute in a 9 vs 9 game), is not seen this cycle and listed
+// there too ("See L (pol nan)"). A known perceptor with a wrong shape or a bad value (any other
+// number that is not finite) is a simspark::MessageError naming the byte offset and an excerpt.
 
 #include <optional>
 #include <string>

@@ -207,10 +207,11 @@ TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[s
   const serve::SessionResult r = server.RunSession();
   a.get(), b.get(), c.get(), d.get();
   CHECK(r.agents == 2);
-  std::vector<std::string> ends;
-  for (const auto& s : server.slots()) ends.push_back(s->end);
-  CHECK_THAT(ends[2], Catch::Contains("a third team `C`"));
-  CHECK_THAT(ends[3], Catch::Contains("uniform number 1 of team `A` is taken"));
+  // Slots are in connection order, which load can change: look the refusals up by what they say.
+  std::string ends;
+  for (const auto& s : server.slots()) ends += s->end + "\n";
+  CHECK_THAT(ends, Catch::Contains("a third team `C`"));
+  CHECK_THAT(ends, Catch::Contains("uniform number 1 of team `A` is taken"));
 }
 
 TEST_CASE("serve: a real agent's transcript replayed against serve is understood", "[serve]") {

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "simspark/effectors.h"
 #include "simspark/sexp.h"
 
@@ -118,6 +120,32 @@ TEST_CASE("perceptors: written as SimSpark writes them and read back to 2 decima
   CHECK(simspark::ReadPerceptors(plain).hear_teams == std::vector<std::string>{"", ""});
 }
 
+TEST_CASE("perceptors: what the server sends as (pol nan nan nan) is not seen this cycle",
+          "[simspark]") {
+  // rcssserver3d 0.7.1 in a 9 vs 9 game (DynamicRewards against Final, 2026-12-17): every
+  // player met lines like these within minutes.
+  const simspark::PerceptorMessage m = simspark::ReadPerceptors(
+      "(time (now 171.26))(See (F1L (pol -nan nan nan)) (G2L (pol 4.39 -59.72 -3.10))"
+      " (B (pol nan nan nan)) (P (team FinalR) (id 6) (head (pol NaN nan nan)) (llowerarm (pol 3.00"
+      " 12.00 -4.00))) (L (pol nan nan nan) (pol 8.47 -59.88 -12.00))"
+      " (L (pol 18.85 45.00 -3.00) (pol 17.58 -59.95 -3.20)))");
+  const auto& v = m.percept.vision;
+  REQUIRE(v.has_value());
+  CHECK_FALSE(v->ball.has_value());
+  CHECK_FALSE(v->landmarks[static_cast<size_t>(agent::Landmark::kF1L)].has_value());
+  CHECK(v->landmarks[static_cast<size_t>(agent::Landmark::kG2L)].has_value());
+  REQUIRE(v->lines.size() == 1);
+  CHECK(v->lines[0].begin.distance_m == Approx(18.85));
+  REQUIRE(v->players.size() == 1);
+  CHECK_FALSE(v->players[0].parts[0].has_value());  // head
+  CHECK(std::count_if(v->players[0].parts.begin(), v->players[0].parts.end(),
+                      [](const auto& p) { return p.has_value(); }) == 1);
+  CHECK(std::count(m.skipped.begin(), m.skipped.end(), "See L (pol nan)") == 1);
+  CHECK(std::count(m.skipped.begin(), m.skipped.end(), "See B (pol nan)") == 1);
+  CHECK(std::count(m.skipped.begin(), m.skipped.end(), "See F1L (pol nan)") == 1);
+  CHECK(std::count(m.skipped.begin(), m.skipped.end(), "P head (pol nan)") == 1);
+}
+
 TEST_CASE("perceptors: bad messages name the offending bytes", "[simspark]") {
   auto error_of = [](const std::string& m) -> std::string {
     try {
@@ -138,6 +166,11 @@ TEST_CASE("perceptors: bad messages name the offending bytes", "[simspark]") {
   CHECK_THAT(error_of("(See (B (pol 1 2)))"), Catch::Contains("expected (pol DISTANCE HORIZONTAL VERTICAL)"));
   CHECK_THAT(error_of("(See (P (id 3)))"), Catch::Contains("lacks (team ...) or (id ...)"));
   CHECK_THAT(error_of("(See (L (pol 1 2 3)))"), Catch::Contains("must hold two (pol"));
+  // Only all three values nan mean "not seen"; one nan or an infinity is a bad value.
+  CHECK_THAT(error_of("(See (B (pol nan 2 3)))"), Catch::Contains("a polar distance: `nan`"));
+  CHECK_THAT(error_of("(See (B (pol 1 inf nan)))"), Catch::Contains("horizontal angle: `inf`"));
+  CHECK_THAT(error_of("(See (L (pol nan nan nan) (pol 1 nan 3)))"),
+             Catch::Contains("horizontal angle: `nan`"));
   CHECK_THAT(error_of("(hear 1.00 self)"), Catch::Contains("(hear ...) has 2 values"));
   CHECK_THAT(error_of("(hear 1.00 left hi)"), Catch::Contains("direction of a heard message"));
   CHECK_THAT(error_of("time"), Catch::Contains("expected a perceptor"));
