@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/flag_ranges.h"
+#include "exec/limits.h"
 
 namespace app {
 
@@ -17,7 +19,8 @@ void AddBackendFlags(CLI::App* cmd, BackendFlags& flags, const BackendFlagWords&
                   fmt::format("Slurm: at most this many {} running at once (array throttle %N; "
                               "0: no limit)",
                               words.jobs))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(exec::kMaxRunningRange, "0: no limit"));
   cmd->add_option("--partition", o.slurm.partition,
                   "Slurm: partition (default: the cluster's default)");
   cmd->add_option("--time-limit", o.slurm.time_limit,
@@ -29,9 +32,15 @@ void AddBackendFlags(CLI::App* cmd, BackendFlags& flags, const BackendFlagWords&
       ->allow_extra_args(false);
   cmd->add_option("--results", o.results_dir,
                   "Slurm: results directory on a file system the nodes share (default: DB.results)");
-  cmd->add_option("--slurm-poll-interval", o.poll_interval_s, "")->group("");
-  cmd->add_option("--slurm-lost-grace", o.lost_grace_s, "")->group("");
-  cmd->add_option("--slurm-status-interval", o.status_interval_s, "")->group("");
+  cmd->add_option("--slurm-poll-interval", o.poll_interval_s, "")
+      ->group("")
+      ->check(RangeCheck(exec::kIntervalSecondsRange));
+  cmd->add_option("--slurm-lost-grace", o.lost_grace_s, "")
+      ->group("")
+      ->check(RangeCheck(exec::kGraceSecondsRange));
+  cmd->add_option("--slurm-status-interval", o.status_interval_s, "")
+      ->group("")
+      ->check(RangeCheck(exec::kIntervalSecondsRange));
 }
 
 exec::BackendOptions BackendFrom(const BackendFlags& flags) {

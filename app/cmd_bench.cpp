@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flag_ranges.h"
 #include "core/error.h"
 #include "referee/physics_bench.h"
 #include "referee/physics_profile.h"
@@ -128,9 +129,11 @@ void AddBench(CLI::App& root) {
       "Real-time factor of the physics profiles on S1W, S18W and PILEC, fast vs "
       "faithful in the same run");
   physics->add_option("--seconds", options.seconds, "Simulated seconds per run")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(InRange(0.02, 3600, "s", "simulated time per run"));
   physics->add_option("--repeats", options.repeats, "Runs per scenario and profile (median)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(InRange(1, 1000, "", "runs per scenario and profile"));
   physics->add_option("--scenario", options.scenarios, "Scenarios: S1W, S18W, PILEC")
       ->capture_default_str();
   physics->add_option("--profile", options.profile, "both, fast or faithful")

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.h"
+#include "app/flag_ranges.h"
 #include "core/error.h"
 #include "params/agent_def.h"
 #include "referee/game.h"
@@ -69,7 +70,8 @@ void AddBenchGame(CLI::App& root) {
   cmd->add_option("--right", options.right, "Right agent")->capture_default_str();
   cmd->add_option("--seed", options.seed, "Run seed")->capture_default_str();
   cmd->add_option("--seconds", options.seconds, "Simulated game seconds (two halves)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(InRange(0.04, 7200, "s", "two halves of game time"));
   cmd->add_option("--profile", options.profile, "both, fast or faithful")->capture_default_str();
   cmd->callback([] { RunBenchGame(options); });
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flag_ranges.h"
 #include "core/error.h"
 #include "core/random.h"
 #include "params/evaluation.h"
@@ -109,7 +110,8 @@ void AddBenchLearn(CLI::App& root) {
   auto* cmd = bench->add_subcommand(
       "learn", "Learning evaluations per core-minute (goToTarget), faithful and fast in one run");
   cmd->add_option("--task", o.task, "Task to evaluate")->capture_default_str();
-  cmd->add_option("--evaluations", o.evaluations, "Evaluations per profile")->capture_default_str();
+  cmd->add_option("--evaluations", o.evaluations, "Evaluations per profile")->capture_default_str()
+      ->check(InRange(1, 10000, "", "evaluations per profile"));
   cmd->add_option("--seed", o.seed, "Seed")->capture_default_str();
   cmd->add_option("--profile", o.profile, "both, fast or faithful")->capture_default_str();
   cmd->callback([] { RunBenchLearn(o); });

@@ -11,6 +11,8 @@
 
 #include "app/commands.h"
 #include "app/replay_support.h"
+#include "app/flag_ranges.h"
+#include "referee/limits.h"
 #include "core/error.h"
 #include "params/agent_def.h"
 #include "referee/game.h"
@@ -140,7 +142,8 @@ void AddGame(CLI::App& root) {
   cmd->add_option("--right", options.right, "Right agent: a name or a path")->required();
   cmd->add_option("--seed", options.seed, "Run seed")->capture_default_str();
   cmd->add_option("--half-seconds", options.half_seconds, "Length of one half (game time)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(referee::kHalfSecondsRange, "length of one half"));
   cmd->add_option("--profile", options.profile, "Physics profile: fast or faithful")
       ->capture_default_str();
   cmd->add_option("--replay", options.replay.path,

@@ -17,6 +17,10 @@
 
 #include "app/backend_flags.h"
 #include "app/commands.h"
+#include "app/flag_ranges.h"
+#include "referee/limits.h"
+#include "params/limits.h"
+#include "league/limits.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/fields.h"
@@ -268,14 +272,17 @@ void Collect(const LeagueOptions& o) {
 }
 
 void AddPlayOptions(CLI::App* cmd, LeagueOptions& o) {
-  cmd->add_option("--jobs", o.jobs, "Games at once (default: the file's `jobs`; 0: one per core)");
+  cmd->add_option("--jobs", o.jobs, "Games at once (default: the file's `jobs`; 0: one per core)")
+      ->check(RangeCheck(league::kJobsRange, "0: one per core"));
   AddBackendFlags(cmd, o.backend,
                   {"games", "game", "an array job", "the league's game_deadline_s"});
   cmd->add_option("--standings-every", o.standings_every, "Print the standings every N games (0: never)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(league::kStandingsEveryRange, "0: never"));
   // Hidden: tests run a stand-in worker; and a shorter progress interval.
   cmd->add_option("--worker", o.worker, "")->group("");
-  cmd->add_option("--progress-interval", o.progress_interval_s, "")->group("");
+  cmd->add_option("--progress-interval", o.progress_interval_s, "")->group("")
+      ->check(RangeCheck(league::kIntervalSecondsRange));
 }
 
 void AddLeague(CLI::App& root) {
@@ -286,8 +293,10 @@ void AddLeague(CLI::App& root) {
   auto* run = league->add_subcommand("run", "Start a league from a definition file (leagues/*.toml)");
   run->add_option("CONFIG", options->config, "League definition file (TOML)")->required();
   run->add_option("--db", options->db, "League store (SQLite) to create")->capture_default_str();
-  run->add_option("--games-per-pairing", options->games_per_pairing, "Games per pairing (even)");
-  run->add_option("--half-seconds", options->half_seconds, "Length of each half [s]");
+  run->add_option("--games-per-pairing", options->games_per_pairing, "Games per pairing (even)")
+      ->check(RangeCheck(league::kGamesPerPairingRange, "even"));
+  run->add_option("--half-seconds", options->half_seconds, "Length of each half [s]")
+      ->check(RangeCheck(referee::kHalfSecondsRange, "length of one half"));
   run->add_option("--profile", options->profile, "Physics profile: fast|faithful");
   run->add_option("--seed", options->seed, "League seed (every game seed derives from it)");
   run->add_flag("--sprt", options->sprt,

@@ -12,6 +12,9 @@
 
 #include "app/backend_flags.h"
 #include "app/commands.h"
+#include "app/flag_ranges.h"
+#include "params/limits.h"
+#include "league/limits.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "params/learn.h"
@@ -104,9 +107,12 @@ void AddLearn(CLI::App& root) {
   cmd->add_option("--task", o.task, "Task name (params/tasks) or file")->required();
   cmd->add_option("--rewards", o.rewards,
                   "Reward weighting of the modified goToTarget task: static, dynamic, dynamic-avg");
-  cmd->add_option("--population", o.population, "CMA-ES population (overrides the task)");
-  cmd->add_option("--generations", o.generations, "Generations (overrides the task)");
-  cmd->add_option("--trials", o.trials, "Trials per candidate (overrides the task)");
+  cmd->add_option("--population", o.population, "CMA-ES population (overrides the task)")
+      ->check(RangeCheck(params::kPopulationRange, "CMA-ES population"));
+  cmd->add_option("--generations", o.generations, "Generations (overrides the task)")
+      ->check(RangeCheck(params::kGenerationsRange));
+  cmd->add_option("--trials", o.trials, "Trials per candidate (overrides the task)")
+      ->check(RangeCheck(params::kTrialsRange, "trials per candidate"));
   cmd->add_option("--seed", o.seed, "Run seed (overrides the task)");
   cmd->add_option("--start", o.start, "Starting parameter set (overrides the task)");
   cmd->add_option("--profile", o.profile, "Physics profile: fast or faithful")
@@ -115,11 +121,14 @@ void AddLearn(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--out", o.out, "Write the best set as a parameter-set file");
   cmd->add_option("--jobs", o.jobs, "Concurrent evaluations (0: the number of cores)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(params::kJobsRange, "0: one per core"));
   cmd->add_option("--deadline", o.deadline_s,
-                  "Seconds per evaluation attempt (0: from the simulated time)");
+                  "Seconds per evaluation attempt (0: from the simulated time)")
+      ->check(RangeCheck(params::kDeadlineSecondsRange, "0: from the simulated time"));
   cmd->add_option("--attempts", o.attempts, "Attempts per evaluation for infrastructure failures")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(params::kAttemptsRange));
   AddBackendFlags(cmd, o.backend,
                   {"evaluations", "evaluation", "one array job per generation",
                    "the evaluation deadline"});

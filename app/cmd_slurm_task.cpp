@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flag_ranges.h"
 #include "exec/slurm.h"
 
 namespace app {
@@ -21,7 +22,8 @@ void AddSlurmTask(CLI::App& root) {
   auto* cmd = root.add_subcommand("slurm-task", "Slurm array task of the cluster back-end (internal)");
   cmd->group("");  // hidden from --help
   cmd->add_option("MANIFEST", o.manifest, "Manifest written by the Slurm back-end")->required();
-  cmd->add_option("--index", o.index, "Task index (default: SLURM_ARRAY_TASK_ID)");
+  cmd->add_option("--index", o.index, "Task index (default: SLURM_ARRAY_TASK_ID)")
+      ->check(InRange(0, 10000000, "", "array task index"));
   cmd->callback([] { exec::RunSlurmTask(o.manifest, o.index); });
 }
 

@@ -24,6 +24,8 @@
 #include "agent/behavior/set_switching.h"
 #include "app/commands.h"
 #include "app/server_speed.h"
+#include "app/flag_ranges.h"
+#include "protocols/limits.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "exec/progress.h"
@@ -32,6 +34,7 @@
 #include "core/text.h"
 #include "league/speed_store.h"
 #include "app/replay_support.h"
+#include "params/content_hash.h"
 #include "params/agent_def.h"
 #include "params/lookup.h"
 #include "params/parameter_set.h"
@@ -131,6 +134,27 @@ struct Walk {
       if (s.role == role) return s.set;
     return agent->sets.front().set;
   }
+
+  // A speed store's recorded hashes, read against this walk (params/content_hash.h).
+  league::SpeedStore::HashMigration HashMigration() const {
+    return [this](std::string_view kind, const std::string& set_name, const std::string& recorded) {
+      if (kind == "walk") {
+        return agent ? params::MigratedOrRecorded(params::HashedKind::kAgent, recorded,
+                                                  {agent->agent_hash, agent->legacy_hash})
+                     : params::MigratedOrRecorded(params::HashedKind::kSet, recorded,
+                                                  {set->content_hash, set->legacy_hash});
+      }
+      std::vector<const params::ParameterSet*> sets;
+      if (set) sets.push_back(&*set);
+      if (agent)
+        for (const auto& s : agent->sets) sets.push_back(&s.set);
+      for (const auto* s : sets)
+        if (s->meta.name == set_name)
+          return params::MigratedOrRecorded(params::HashedKind::kSet, recorded,
+                                            {s->content_hash, s->legacy_hash});
+      return recorded;
+    };
+  }
 };
 
 // A name is a parameter set when params/sets has it, else an agent; a path is an agent file
@@ -224,6 +248,9 @@ std::vector<DirectionSummary> RunStoredCampaign(const SpeedOptions& o, const Wal
     }
   }
   league::SpeedStore store = league::SpeedStore::OpenForWriting(o.db);
+  if (const int migrated = store.MigrateHashes(walk.name, walk.HashMigration()))
+    fmt::print(stderr, "speed: store {}: migrated {} recorded hashes to canonical content hashes\n",
+               store.path(), migrated);
   const league::SpeedCampaign campaign =
       store.FindOrCreateCampaign(campaign_config, VersionString());
   const std::vector<league::SpeedTrial> trials = store.PlanTrials(campaign.id, plan);
@@ -512,10 +539,13 @@ void AddSpeed(CLI::App& root) {
   cmd->add_flag("--turn", options->turn, "Turn in place at full turn instead of walking");
   cmd->add_flag("--hold-heading", options->hold_heading,
                 "Hold the starting heading (direction and heading corrected every cycle, as an agent's holonomic policy walks) instead of one fixed command with no turn");
-  cmd->add_option("--seconds", options->seconds, "Walking time per trial [s]")->capture_default_str();
+  cmd->add_option("--seconds", options->seconds, "Walking time per trial [s]")->capture_default_str()
+      ->check(RangeCheck(protocols::kWalkSecondsRange, "walking time per trial"));
   cmd->add_option("--stand-seconds", options->stand_seconds, "Standing before the walk [s]")
-      ->capture_default_str();
-  cmd->add_option("--trials", options->trials, "Trials per direction")->capture_default_str();
+      ->capture_default_str()
+      ->check(RangeCheck(protocols::kStandSecondsRange, "standing before the walk"));
+  cmd->add_option("--trials", options->trials, "Trials per direction")->capture_default_str()
+      ->check(InRange(1, 10000, "", "trials per direction"));
   cmd->add_option("--seed", options->seed, "Seed of the start-pose jitter and all other draws")
       ->capture_default_str();
   cmd->add_option("--profile", options->profile, "Physics profile: fast|faithful")

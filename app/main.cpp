@@ -1,7 +1,12 @@
 // The holowalk executable: thin subcommands that wire the libraries together.
-// Exit status: 0 success, 1 runtime failure, 2 usage error. Results on stdout, logs on stderr.
+// Exit status (core::ExitStatus): 0 success; 1 runtime failure (a failed run, a worker that
+// failed its retries, an internal error); 2 usage error (a bad flag, file, key or value: the
+// message names it, the value and what is accepted); 3 physics failure (the simulation blew
+// up: deterministic for its seed). Results on stdout, logs on stderr.
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,12 +54,27 @@ std::string Suggestion(const CLI::App& root, const std::vector<std::string>& ext
 
 }  // namespace
 
+// `holowalk gmae --help`: CLI11 answers the help flag before it sees the unknown subcommand;
+// the first word that is not an option must name a subcommand, whatever follows it.
+std::optional<std::string> UnknownFirstSubcommand(const CLI::App& root, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  const std::string word = argv[1];
+  const auto names = SubcommandNames(root);
+  if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+  return fmt::format("holowalk: unknown subcommand `{}`{}\nRun `holowalk --help` for the options.\n",
+                     word, core::DidYouMean(word, names));
+}
+
 int main(int argc, char** argv) {
   CLI::App root{"holowalk: compare learned humanoid walks in 9 vs 9 simulated soccer", "holowalk"};
   root.set_version_flag("--version", std::string(app::VersionString()));
   root.require_subcommand(1);
   root.fallthrough(false);
   app::RegisterCommands(root);
+  if (const auto unknown = UnknownFirstSubcommand(root, argc, argv)) {
+    fmt::print(stderr, "{}", *unknown);
+    return 2;
+  }
 
   try {
     root.parse(argc, argv);

@@ -43,6 +43,9 @@ endfunction()
 # Tags starting with "." (e.g. [.slow]) hide a case from CTest; run it by hand.
 # Test folders whose tests never run the holowalk executable (they build without waiting for it).
 set(HOLOWALK_TESTS_WITHOUT_BINARY core exec agent simspark)
+# Tests of those folders that do run the executable; a build of chosen test folders (the
+# sanitizer build of scripts/test) leaves them out rather than build the whole executable.
+set(HOLOWALK_TESTS_NEEDING_BINARY simspark_real_server_test)
 
 function(holowalk_test folder)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -59,6 +62,9 @@ function(holowalk_test folder)
         "tests; use ',' instead: ${bad_names}")
     endif()
     set(target ${folder}_${stem})
+    if(DEFINED HOLOWALK_TEST_FOLDERS AND target IN_LIST HOLOWALK_TESTS_NEEDING_BINARY)
+      continue()
+    endif()
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE holowalk_catch_main ${ARG_DEPS})
     holowalk_target_defaults(${target})

@@ -1,5 +1,8 @@
 #include "league/config.h"
 
+#include "league/limits.h"
+#include "referee/limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -51,13 +54,11 @@ std::int64_t Integer(const core::Document& doc, const std::string& key, std::int
   return value;
 }
 
-double Positive(const core::Document& doc, const std::string& key, std::string_view what,
-                std::vector<std::string>& problems) {
+double Ranged(const core::Document& doc, const std::string& key, const core::Range& range,
+              std::vector<std::string>& problems) {
   const double value = doc.GetDouble(key);
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    problems.push_back(fmt::format("{}: `{}` = {} is not accepted; {}", Origin(doc, key), key,
-                                   value, what));
-  }
+  if (auto p = core::RangeProblem(fmt::format("`{}`", key), value, range))
+    problems.push_back(fmt::format("{}: {}", Origin(doc, key), *p));
   return value;
 }
 
@@ -118,28 +119,17 @@ std::vector<std::string> CheckLeagueConfig(const LeagueConfig& c) {
         "swap sides and share a seed)",
         c.games_per_pairing));
   }
-  if (!(c.half_seconds > 0.0) || !std::isfinite(c.half_seconds)) {
-    problems.push_back(
-        fmt::format("`half_seconds` = {} is not accepted; a positive number of seconds (paper: "
-                    "300)",
-                    c.half_seconds));
-  }
+  const auto in_range = [&](const char* key, double value, const core::Range& range) {
+    if (auto p = core::RangeProblem(fmt::format("`{}`", key), value, range)) problems.push_back(*p);
+  };
+  in_range("half_seconds", c.half_seconds, referee::kHalfSecondsRange);
   if (std::find(kProfiles.begin(), kProfiles.end(), c.profile) == kProfiles.end()) {
     problems.push_back(fmt::format("`profile` = \"{}\" is not accepted; accepted: {}", c.profile,
                                    Quoted(kProfiles)));
   }
-  if (c.jobs < 0) {
-    problems.push_back(fmt::format("`jobs` = {} is not accepted; >= 1, or 0 for one per core",
-                                   c.jobs));
-  }
-  if (!(c.game_deadline_s > 0.0)) {
-    problems.push_back(fmt::format("`game_deadline_s` = {} is not accepted; a positive number of "
-                                   "seconds",
-                                   c.game_deadline_s));
-  }
-  if (c.retries < 0) {
-    problems.push_back(fmt::format("`retries` = {} is not accepted; 0 or more", c.retries));
-  }
+  in_range("jobs", c.jobs, kJobsRange);
+  in_range("game_deadline_s", c.game_deadline_s, kGameDeadlineSecondsRange);
+  in_range("retries", c.retries, kRetriesRange);
   return problems;
 }
 
@@ -165,7 +155,7 @@ LeagueConfig LoadLeagueConfig(const core::Document& doc) {
     }
   });
   attempt([&] {
-    c.half_seconds = Positive(doc, "half_seconds", "a positive number of seconds (paper: 300)", problems);
+    c.half_seconds = Ranged(doc, "half_seconds", referee::kHalfSecondsRange, problems);
   });
   attempt([&] { c.profile = Choice(doc, "profile", kProfiles, problems); });
   attempt([&] {
@@ -181,7 +171,7 @@ LeagueConfig LoadLeagueConfig(const core::Document& doc) {
   });
   attempt([&] {
     if (doc.Has("game_deadline_s"))
-      c.game_deadline_s = Positive(doc, "game_deadline_s", "a positive number of seconds", problems);
+      c.game_deadline_s = Ranged(doc, "game_deadline_s", kGameDeadlineSecondsRange, problems);
   });
   attempt([&] {
     if (doc.Has("retries"))

@@ -300,6 +300,37 @@ SpeedCampaign SpeedStore::FindOrCreateCampaign(const SpeedCampaignConfig& config
   return ReadCampaign(q);
 }
 
+int SpeedStore::MigrateHashes(const std::string& walk, const HashMigration& migrate) {
+  int changed = 0;
+  core::Transaction tx(db_);
+  std::vector<std::pair<std::int64_t, std::string>> campaigns, trials;  // id, new hash
+  {
+    auto q = db_.Prepare("SELECT id, walk_hash FROM speed_campaign WHERE walk = ?");
+    q.BindAll(walk);
+    while (q.Step()) campaigns.emplace_back(q.ColumnInt64(0), q.ColumnText(1));
+    auto t = db_.Prepare(
+        "SELECT t.id, t.set_name, t.set_hash FROM speed_trial t JOIN speed_campaign c ON c.id = "
+        "t.campaign_id WHERE c.walk = ?");
+    t.BindAll(walk);
+    while (t.Step()) {
+      const std::string migrated = migrate("set", t.ColumnText(1), t.ColumnText(2));
+      if (migrated != t.ColumnText(2)) trials.emplace_back(t.ColumnInt64(0), migrated);
+    }
+  }
+  for (const auto& [id, recorded] : campaigns) {
+    const std::string migrated = migrate("walk", walk, recorded);
+    if (migrated == recorded) continue;
+    db_.Run("UPDATE speed_campaign SET walk_hash = ? WHERE id = ?", migrated, id);
+    ++changed;
+  }
+  for (const auto& [id, migrated] : trials) {
+    db_.Run("UPDATE speed_trial SET set_hash = ? WHERE id = ?", migrated, id);
+    ++changed;
+  }
+  tx.Commit();
+  return changed;
+}
+
 std::vector<SpeedTrial> SpeedStore::PlanTrials(std::int64_t campaign_id,
                                                const std::vector<SpeedTrialPlan>& plan) {
   std::vector<SpeedTrial> out;

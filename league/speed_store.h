@@ -117,6 +117,14 @@ class SpeedStore {
   std::vector<SpeedTrial> PlanTrials(std::int64_t campaign_id,
                                      const std::vector<SpeedTrialPlan>& plan);
 
+  /// Maps a stored hash to the one it stands for now: (kind "walk" or "set", the walk's or the
+  /// set's name, the recorded hash) -> hash (the recorded one when it does not migrate).
+  using HashMigration =
+      std::function<std::string(std::string_view kind, const std::string& name, const std::string& recorded)>;
+  /// Rewrites the hashes stored for `walk`'s campaigns and their trials through `migrate` (one
+  /// transaction; params/content_hash.h says why); returns how many it changed.
+  int MigrateHashes(const std::string& walk, const HashMigration& migrate);
+
   std::vector<SpeedCampaign> Campaigns();
   /// Every planned trial of a campaign with its result, if any, by direction then trial index.
   std::vector<SpeedTrialRow> Trials(std::int64_t campaign_id);

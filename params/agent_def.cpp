@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/canonical_text.h"
 #include "core/error.h"
 #include "core/fields.h"
 #include "core/hash.h"
@@ -111,19 +112,21 @@ AgentDefinition ParseAgentDefinition(std::string_view text, const std::string& s
 
   std::vector<std::filesystem::path> dirs = set_dirs;
   dirs.push_back(base_dir / ".." / "sets");
-  core::Hasher hasher;
+  core::Hasher hasher, legacy;
   def.file_hash = core::ContentHash(text);
-  hasher.Add(def.file_hash);
+  hasher.Add(core::ContentHash(core::CanonicalText(doc, {"agent.description"})));
+  legacy.Add(def.file_hash);
   for (const auto& [role, reference] : references) {
     const std::string origin = Origin(doc, "sets." + std::string(behavior::SetRoleName(role)));
     const auto path = ResolveSet(reference, origin, def.name, role, base_dir, dirs);
     AgentSet entry{role, reference, LoadParameterSetFile(path)};
-    hasher.Add(behavior::SetRoleName(role));
-    hasher.Add(entry.set.content_hash);
+    hasher.Add(behavior::SetRoleName(role)).Add(entry.set.content_hash);
+    legacy.Add(behavior::SetRoleName(role)).Add(entry.set.legacy_hash);
     def.sets.push_back(std::move(entry));
   }
   def.origin = source;
   def.agent_hash = hasher.hex();
+  def.legacy_hash = legacy.hex();
   return def;
 }
 

@@ -16,8 +16,8 @@
 // The roles a rule needs: single -> walk; sprint -> goToTarget, sprint; final -> goToTarget,
 // sprint, positioning; exactly those. Loading is strict (unknown keys with a did-you-mean,
 // missing keys, unknown policy or rule); a set file that does not exist is a usage error naming
-// the file, never silently replaced. Hash: the agent file's content hash and each set's content
-// hash, combined.
+// the file, never silently replaced. Hash: the agent file's values (every key but the
+// description) and each role's set hash, combined (params/content_hash.h).
 
 #include <filesystem>
 #include <string>
@@ -46,7 +46,9 @@ struct AgentDefinition {
   std::vector<AgentSet> sets;  ///< in the rule's role order
   std::string origin;          ///< the file it was read from
   std::string file_hash;       ///< core::ContentHash of the file's text
-  std::string agent_hash;      ///< 16 hex: the file hash and every set's content hash
+  std::string agent_hash;      ///< 16 hex: the file's values and every role's set hash
+  std::string legacy_hash;     ///< what stores recorded before 2026-12-17: the file's text hash
+                               ///< and every set's legacy hash
 };
 
 /// Parses an agent from TOML text; `source` names it in errors, `base_dir` anchors relative set

@@ -9,8 +9,10 @@
 
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/range.h"
 #include "core/text.h"
 #include "params/lookup.h"
+#include "protocols/limits.h"
 
 namespace params {
 
@@ -39,7 +41,7 @@ Course ParseCourse(std::string_view text, const std::string& source) {
   std::vector<std::string> problems;
   Course course;
   course.origin = source;
-  course.content_hash = core::ContentHash(text);
+  course.text_hash = core::ContentHash(text);
   for (const auto& [key, node] : root) {
     if (key.str() != "course" && key.str() != "segment")
       problems.push_back(fmt::format("unknown table `{}`{}; a course has [course] and [[segment]]",
@@ -105,9 +107,11 @@ Course ParseCourse(std::string_view text, const std::string& source) {
         problems.push_back(fmt::format("{}: `type` = \"{}\"; accepted: active, stop", where, type));
       }
       const auto duration = (*table)["duration_s"].value<double>();
-      if (!duration || !(*duration > 0) || !std::isfinite(*duration)) {
-        problems.push_back(
-            fmt::format("{}: `duration_s` must be a positive number of seconds", where));
+      if (!duration) {
+        problems.push_back(fmt::format("{}: `duration_s` (seconds) is missing", where));
+      } else if (auto p = core::RangeProblem("`duration_s`", *duration,
+                                             protocols::kSegmentSecondsRange)) {
+        problems.push_back(fmt::format("{}: {}", where, *p));
       } else {
         segment.duration_s = *duration;
       }
@@ -159,7 +163,20 @@ Course ParseCourse(std::string_view text, const std::string& source) {
   }
   if (!problems.empty())
     throw core::UsageError("course {}:\n  {}", source, core::Join(problems, "\n  "));
+  course.content_hash = CourseHash(course);
   return course;
+}
+
+std::string CourseHash(const Course& course) {
+  core::Hasher hasher;
+  hasher.Add(course.name).Add("\n").Add(course.label).Add("\n");
+  for (const auto& s : course.segments) {
+    hasher.Add(s.name).Add("\n").Add(s.trajectory).Add("\n");
+    hasher.Add(static_cast<uint64_t>(s.stop)).Add(static_cast<uint64_t>(s.relative));
+    hasher.Add(s.target_m.x()).Add(s.target_m.y()).Add(s.duration_s);
+    hasher.Add(WalkDirectionName(s.direction)).Add("\n");
+  }
+  return hasher.hex();
 }
 
 Course LoadCourseFile(const std::filesystem::path& path) {

@@ -32,6 +32,9 @@
 namespace params {
 
 protocols::Course ParseCourse(std::string_view text, const std::string& source);
+/// The canonical hash of a course's values (its content_hash): name, label and every segment's
+/// values, not comments, layout or the description (params/content_hash.h).
+std::string CourseHash(const protocols::Course& course);
 protocols::Course LoadCourseFile(const std::filesystem::path& path);
 /// By name (NAME.toml in the shipped params/courses) or by path (anything with a '/' or ending
 /// in .toml): params/lookup.h.

@@ -21,6 +21,7 @@
 #include "exec/backend.h"
 #include "params/evaluation.h"
 #include "params/lookup.h"
+#include "params/learn_hashes.h"
 #include "params/parameter_set.h"
 
 namespace params {
@@ -221,6 +222,9 @@ LearnSummary RunLearn(const LearnConfig& config, std::ostream& log) {
 
   core::Database db(config.db_path);
   CreateLearnSchema(db);
+  for (const auto& line : MigrateLearnHashes(db, task, start))
+    log << fmt::format("learn: {}: migrated the recorded {} (canonical content hashes)\n",
+                       config.db_path, line);
   LearnSummary summary;
   summary.generations_total = task.generations;
   struct FixedSet {

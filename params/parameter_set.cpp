@@ -1,5 +1,6 @@
 #include "params/parameter_set.h"
 
+#include "core/canonical_text.h"
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/problems.h"
@@ -51,8 +52,13 @@ ParameterSet ParseParameterSet(std::string_view text, const std::string& source)
   }
   set.origin = source;
   set.file_hash = core::ContentHash(text);
-  set.content_hash = core::ContentHash(SaveParameterSet(set));
+  set.content_hash = WalkHash(set.walk);
+  set.legacy_hash = core::ContentHash(SaveParameterSet(set));
   return set;
+}
+
+std::string WalkHash(const agent::walk::WalkParams& walk) {
+  return core::ContentHash(core::CanonicalText(walk, agent::walk::WalkFields()));
 }
 
 ParameterSet LoadParameterSetFile(const std::filesystem::path& path) {

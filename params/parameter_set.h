@@ -27,9 +27,13 @@ struct ParameterSet {
   agent::walk::WalkParams walk;
   std::string origin;        ///< the file it was read from (or the source name given)
   std::string file_hash;     ///< core::ContentHash of the file's text
-  std::string content_hash;  ///< core::ContentHash of the canonical text (SaveParameterSet):
-                             ///< the same for files that differ only in comments or layout
+  std::string content_hash;  ///< the set's identity: its [walk] values (params/content_hash.h),
+                             ///< the same for files that differ in comments, layout or [meta]
+  std::string legacy_hash;   ///< what stores recorded before 2026-12-17 (SaveParameterSet's text)
 };
+
+/// The canonical hash of a walk: its values, every key in field-list order (content_hash).
+std::string WalkHash(const agent::walk::WalkParams& walk);
 
 /// The field list of the [meta] table.
 core::FieldList<ParameterSetMeta> MetaFields();

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <utility>
 
+#include "core/canonical_text.h"
 #include "core/error.h"
 #include "core/fields.h"
 #include "core/hash.h"
 #include "core/problems.h"
 #include "core/text.h"
 #include "params/course_file.h"
+#include "params/limits.h"
 #include "params/lookup.h"
 
 namespace params {
@@ -99,7 +101,8 @@ Task ParseTask(std::string_view text, const std::string& source) {
   const core::Document doc = core::Document::ParseToml(text, source);
   Task task;
   task.origin = source;
-  task.content_hash = core::ContentHash(text);
+  task.content_hash = core::ContentHash(core::CanonicalText(doc, {"task.description"}));
+  task.text_hash = core::ContentHash(text);
   std::vector<std::string> problems;
   auto attempt = core::ProblemCollector(problems);
   attempt([&] { task.name = doc.GetString("task.name"); });
@@ -117,25 +120,24 @@ Task ParseTask(std::string_view text, const std::string& source) {
     task.role = ByName("role", doc.GetString("task.role"), Origin(doc, "task.role"), kRoles);
   });
   attempt([&] { task.start_set = doc.GetString("task.start"); });
-  auto positive_int = [&](const char* key, int& out) {
+  auto count = [&](const char* key, int& out, const core::Range& range) {
     attempt([&] {
       const int64_t v = doc.GetInt(key);
-      if (v < 1 || v > 1000000)
-        throw core::UsageError("{}: `{}` = {} must be a positive integer", Origin(doc, key), key,
-                               v);
+      if (auto p = core::RangeProblem(fmt::format("`{}`", key), static_cast<double>(v), range))
+        throw core::UsageError("{}: {}", Origin(doc, key), *p);
       out = static_cast<int>(v);
     });
   };
-  positive_int("task.trials", task.trials);
-  positive_int("task.population", task.population);
-  positive_int("task.generations", task.generations);
+  count("task.trials", task.trials, kTrialsRange);
+  count("task.population", task.population, kPopulationRange);
+  count("task.generations", task.generations, kGenerationsRange);
   attempt([&] { task.seed = static_cast<uint64_t>(doc.GetInt("task.seed")); });
   if (doc.Has("task.rewards")) {
     attempt([&] { task.weighting = ParseRewardWeighting(doc.GetString("task.rewards")); });
   }
   if (doc.Has("task.course")) attempt([&] { task.course_name = doc.GetString("task.course"); });
   if (doc.Has("task.seconds")) attempt([&] { task.seconds = doc.GetDouble("task.seconds"); });
-  if (doc.Has("task.poses")) positive_int("task.poses", task.poses);
+  if (doc.Has("task.poses")) count("task.poses", task.poses, kPosesRange);
   for (const auto& role : doc.KeysUnder("fixed")) {
     attempt([&] {
       RoleByName(role);
@@ -175,8 +177,10 @@ Task ParseTask(std::string_view text, const std::string& source) {
   }
   if (task.scenario != TaskScenario::kCourse && !task.course_name.empty())
     problems.push_back("`task.course` is only for course tasks");
-  if (task.scenario != TaskScenario::kCourse && !(task.seconds > 0 && task.seconds < 3600))
-    problems.push_back(fmt::format("`task.seconds` = {} must be positive", task.seconds));
+  if (task.scenario != TaskScenario::kCourse) {
+    if (auto p = core::RangeProblem("`task.seconds`", task.seconds, kTaskSecondsRange))
+      problems.push_back(fmt::format("{}: {}", Origin(doc, "task.seconds"), *p));
+  }
   if (task.reward != RewardRule::kModified && doc.Has("task.rewards"))
     problems.push_back("`task.rewards` (the reward weighting) is only for reward = \"modified\"");
   if (task.reward == RewardRule::kModified && task.course) {

@@ -100,7 +100,8 @@ struct Task {
   int poses = 4;       ///< drive-ball
   std::vector<OptimisedParameter> parameters;
   std::string origin;        ///< file it was read from
-  std::string content_hash;  ///< core::ContentHash of the file's text
+  std::string content_hash;  ///< the task's identity: its values (params/content_hash.h)
+  std::string text_hash;     ///< core::ContentHash of the file's text (stores before 2026-12-17)
 
   std::vector<std::string> Keys() const;
   /// Segments per trial (course segments, 1 sprint, `poses` drive-ball poses).

@@ -61,7 +61,9 @@ struct Course {
   std::string description;
   std::vector<CourseSegment> segments;
   std::string origin;        ///< file it was read from
-  std::string content_hash;  ///< core::ContentHash of the file's text
+  std::string content_hash;  ///< the course's identity: name, label and every segment's values
+                             ///< (params::CourseHash), not comments, layout or the description
+  std::string text_hash;     ///< core::ContentHash of the file's text (stores before 2026-12-17)
 
   double ActiveSeconds() const;  ///< sum of the active targets' durations
   double StopSeconds() const;    ///< sum of the stop targets' durations

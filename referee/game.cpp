@@ -1,5 +1,7 @@
 #include "referee/game.h"
 
+#include "referee/limits.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -89,7 +91,9 @@ void RulesAdapter::AfterStep(World& world, GameStatus& status) {
   const RulesObservations obs = Observe(world);
   RulesStep step = StepRules(config_, field_, state_, obs, rng_);
   Apply(world, step);
-  if (step.ball_m) ++tally_.ball_placements;
+  // The rules hold the ball every cycle before a kick-off and while a free kick waits (as
+  // SimSpark's do); a placement is a hold that moved it (by more than a millimetre).
+  if (step.ball_m && (*step.ball_m - obs.ball_m).norm() > 1e-3) ++tally_.ball_placements;
   for (const RobotMove& move : step.moves) ++tally_.moves[std::string(MoveReasonName(move.reason))];
   for (const RulesEvent& e : step.events) {
     switch (e.kind) {
@@ -137,8 +141,8 @@ RobotPose InitialPlacement(const FieldModel& field, agent::Side side, int unum) 
 }
 
 GameResult RunGame(const GameConfig& config, const TeamSetup& left, const TeamSetup& right) {
-  if (!(config.half_seconds > 0))
-    throw core::UsageError("half length {} s is not positive", config.half_seconds);
+  if (auto p = core::RangeProblem("half length", config.half_seconds, kHalfSecondsRange))
+    throw core::UsageError("{}", *p);
   if (config.team_size < 1 || config.team_size > kMaxUnum)
     throw core::UsageError("team size {} is outside 1..{}", config.team_size, kMaxUnum);
   if (left.team_name == right.team_name)

@@ -40,7 +40,7 @@ struct RulesTally {
   std::map<std::string, int> offences;         ///< automatic-referee offences by kind
   std::map<std::string, int> moves;            ///< robot moves by reason
   int drop_balls = 0;
-  int ball_placements = 0;
+  int ball_placements = 0;  ///< the referee moved the ball (holding it in place is not one)
 };
 
 /// A goal: game time, the scoring side, and the last toucher (may be of the other side: an own

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/sqlite.h"
+#include "params/content_hash.h"
 #include "params/evaluation.h"
 #include "params/parameter_set.h"
 #include "params/task.h"
@@ -80,7 +81,15 @@ TEST_CASE("every learned set is its store's best candidate and re-evaluates to i
     // The sets the run started from and kept fixed are still the shipped ones (a changed one,
     // e.g. sprint relearned under positioning, means the dependent set must be relearned).
     INFO("start set " << start_set << " changed since the run: relearn this set");
-    CHECK(params::LoadParameterSet(start_set).content_hash == run.ColumnText(3));
+    // Stores recorded legacy hashes before 2026-12-17: the recorded hash must denote the set as
+    // it is now (params/content_hash.h), canonical or legacy.
+    const auto denotes_now = [](const std::string& set_name, const std::string& recorded) {
+      const auto now = params::LoadParameterSet(set_name);
+      return params::MigratedHash(params::HashedKind::kSet, recorded,
+                                  {now.content_hash, now.legacy_hash})
+          .has_value();
+    };
+    CHECK(denotes_now(start_set, run.ColumnText(3)));
     auto has_fixed = db.Prepare(
         "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'learn_fixed_set'");
     REQUIRE(has_fixed.Step());
@@ -89,7 +98,7 @@ TEST_CASE("every learned set is its store's best candidate and re-evaluates to i
       while (fixed.Step()) {
         INFO("fixed " << fixed.ColumnText(0) << " set " << fixed.ColumnText(1)
                       << " changed since the run: relearn this set");
-        CHECK(params::LoadParameterSet(fixed.ColumnText(1)).content_hash == fixed.ColumnText(2));
+        CHECK(denotes_now(fixed.ColumnText(1), fixed.ColumnText(2)));
       }
     }
     auto last = db.Prepare(

@@ -103,6 +103,21 @@ TEST_CASE("rules adapter: a ball over the touch line gives a kick-in, placed and
   CHECK(rig.rules.tally().moves.at("free_kick_clear") >= 1);
   CHECK(Heading(rig.world.Readings(rig.other)) == Approx(heading_before).margin(0.1));
   CHECK(rig.status.play_mode == PlayMode::kKickInRight);
+  // Ball placements count moves, not the cycles the referee held the ball where it lay: the
+  // kick-off's centre spot (the ball already lay there: none), the ball rolled to the kicker by
+  // the test (not the referee), and the kick-in spot (one), over 300 cycles of holding.
+  CHECK(rig.rules.tally().ball_placements == 1);
+}
+
+TEST_CASE("rules adapter: holding the ball on the centre spot before kick-off is no placement",
+          "[game]") {
+  RulesRig rig;
+  rig.world.SetBall(Eigen::Vector3d(1.0, 1.0, 0.042), Eigen::Vector3d::Zero());
+  for (int i = 0; i < 80; ++i) rig.Cycle();  // 1.6 s of BeforeKickOff (kick-off at 2 s)
+  REQUIRE(rig.status.play_mode == PlayMode::kBeforeKickOff);
+  const Eigen::Vector3d ball = rig.world.Ball().position_m;
+  CHECK(std::hypot(ball.x(), ball.y()) < 0.01);
+  CHECK(rig.rules.tally().ball_placements == 1);  // the move from (1, 1) to the spot
 }
 
 namespace {
