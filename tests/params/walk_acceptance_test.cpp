@@ -115,8 +115,8 @@ double MeanRate(PhysicsProfileKind profile, const Motion& motion, int seeds, dou
   return sum / seeds;
 }
 
-// The check is on the four walking directions. The turn rate is not part of it: it
-// differs more between the profiles (fast ~114 deg/s, faithful ~101 deg/s over 10 seeds).
+// The fidelity check (DESIGN 4) is on the four walking directions. The turn rate is not part of
+// it: it differs more between the profiles (fast ~114 deg/s, faithful ~101 deg/s over 10 seeds).
 void CheckSpeedFidelity(int seeds, double seconds) {
   for (const auto& motion : Motions()) {
     if (motion.turn) continue;

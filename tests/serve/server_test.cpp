@@ -186,7 +186,7 @@ TEST_CASE("serve: an agent's bad message drops it with the offending bytes named
 
 TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[serve]") {
   serve::ServeConfig config = TestConfig(4);
-  config.lobby_timeout_s = 1.5;
+  config.lobby_timeout_s = 2.5;  // from the session's start: all four have tried by then
   config.max_cycles = 5;
   serve::Server server(config);
   auto run = [&](const std::string& team, int unum) {
@@ -197,14 +197,18 @@ TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[s
       }
     });
   };
+  // The lobby takes the inits in the order they arrive: it runs before the agents connect, one
+  // at a time, so A and B are the session's teams.
+  auto session = std::async(std::launch::async, [&server] { return server.RunSession(); });
+  const auto gap = std::chrono::milliseconds(300);
   auto a = run("A", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto b = run("B", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto c = run("C", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto d = run("A", 1);
-  const serve::SessionResult r = server.RunSession();
+  const serve::SessionResult r = session.get();
   a.get(), b.get(), c.get(), d.get();
   CHECK(r.agents == 2);
   // Slots are in connection order, which load can change: look the refusals up by what they say.
