@@ -9,7 +9,9 @@
 
 #include <fmt/format.h>
 
+#include "agent/body_pose.h"
 #include "simspark/framing.h"
+#include "simspark/monitor_log.h"
 #include "simspark/sexp.h"
 
 namespace serve {
@@ -204,7 +206,11 @@ simspark::MonitorSnapshot MonitorPort::Snapshot(Server& server) const {
     r.side = slot->side;
     r.unum = slot->unum;
     r.robot_type = slot->scene && slot->scene->robot_type ? *slot->scene->robot_type : 0;
-    r.torso = sim.world().Readings(*slot->robot).torso_pose;
+    const referee::RobotReadings& readings = sim.world().Readings(*slot->robot);
+    r.torso = readings.torso_pose;
+    // Every meshed body, as a real server's stream and holowalk's monitor logs show them.
+    r.parts = simspark::NaoMonitorParts(agent::BodyPoses(readings.torso_pose, readings.joint_rad),
+                                        r.side, r.unum);
     s.robots.push_back(r);
     if (slot->team) (slot->side == agent::Side::kLeft ? s.team_left : s.team_right) = *slot->team;
   }

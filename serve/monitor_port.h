@@ -15,7 +15,7 @@
 //   (reqfullstate)                              the next message is a full description
 //   (killsim)                                   ends the session
 // and, every second cycle (SimSpark's monitor step, 0.04 s), sends each monitor the monitor
-// stream of simspark/monitor_writer.h (robots' torsos, the ball, the game state). Commands it
+// stream of simspark/monitor_writer.h (every robot's meshed bodies, the ball, the game state). Commands it
 // cannot carry out (kickOff, dropBall, select, kill, repos, battery, temperature) and malformed
 // ones are logged once per kind and skipped, as the real server skips what it cannot parse.
 // Sends never block the world: a monitor that does not read (UT Austin Villa's agents only

@@ -266,6 +266,27 @@ NaoBodyMesh NaoMeshOf(Body body) {
   }
 }
 
+std::vector<MonitorBody> NaoMonitorParts(const std::array<Eigen::Isometry3d, agent::kNumBodies>& bodies,
+                                         agent::Side side, int unum) {
+  std::vector<MonitorBody> parts;
+  for (const Body body : ServerBodyOrder()) {
+    const NaoBodyMesh mesh = NaoMeshOf(body);
+    if (body == Body::kTorso || mesh.single_material) continue;
+    MonitorBody part;
+    part.mesh = mesh.load;
+    part.pose = bodies[static_cast<size_t>(body)];
+    if (mesh.turned) part.pose = part.pose * TurnedMesh();
+    part.scale = Eigen::Vector3d(mesh.scale[0], mesh.scale[1], mesh.scale[2]);
+    for (const std::string& m : mesh.materials) {
+      if (m == "matTeam") part.materials.push_back(std::string(TeamMaterial(side)));
+      else if (m == "matNum") part.materials.push_back(fmt::format("matNum{}", unum));
+      else part.materials.push_back(m);
+    }
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
 const std::array<Body, agent::kNumBodies>& ServerBodyOrder() {
   static const std::array<Body, agent::kNumBodies> order = {
       Body::kTorso,     Body::kNeck,      Body::kHead,      Body::kRShoulder, Body::kRUpperArm,

@@ -29,6 +29,7 @@
 #include "agent/field_geometry.h"
 #include "agent/nao_model.h"
 #include "agent/percept.h"
+#include "simspark/monitor_writer.h"
 
 namespace simspark {
 
@@ -105,6 +106,14 @@ struct NaoBodyMesh {
   std::vector<std::string> materials;
 };
 NaoBodyMesh NaoMeshOf(agent::Body body);
+
+/// The meshed bodies of one robot for the live monitor stream (monitor_writer.h's parts): every
+/// body but the torso (the stream writer draws that) that carries a model mesh, at its
+/// field-frame pose (the turned meshes under their display rotation), with the meshes, scales
+/// and team and number materials a log of this file's writer shows. The mass-only spheres and
+/// the neck's capsule are left out: they are hidden inside the meshes.
+std::vector<MonitorBody> NaoMonitorParts(const std::array<Eigen::Isometry3d, agent::kNumBodies>& bodies,
+                                         agent::Side side, int unum);
 
 /// The order a real server lists a Nao's bodies in: torso, neck, head, right arm, left arm,
 /// right leg, left leg.

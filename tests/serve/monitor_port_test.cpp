@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <future>
 #include <numbers>
@@ -79,6 +81,9 @@ TEST_CASE("serve's monitor port: a trainer moves the robot and the ball and sets
     std::string mode_before, mode_after;
     Eigen::Vector3d ball;
     int robots = 0;
+    int meshes = 0;                 // mesh nodes in the scene
+    int left_heads = 0;             // models/naohead.obj in the left team's material
+    double head_above_torso_m = 0;  // the head mesh's node above the torso centre
   };
   auto trainer = std::async(std::launch::async, [&] {
     Seen seen;
@@ -89,6 +94,18 @@ TEST_CASE("serve's monitor port: a trainer moves the robot and the ball and sets
     };
     wait(2);
     seen.robots = static_cast<int>(t.scene().Robots().size());
+    const auto& nodes = t.scene().nodes();
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i].kind != simspark::SceneNode::Kind::kMesh) continue;
+      ++seen.meshes;
+      const auto& m = nodes[i].materials;
+      if (nodes[i].mesh == "models/naohead.obj" &&
+          std::find(m.begin(), m.end(), "matLeft") != m.end()) {
+        ++seen.left_heads;
+        seen.head_above_torso_m = t.scene().WorldTransform(nodes[i].parent)(2, 3) -
+                                  t.scene().FindRobot(agent::Side::kLeft, 4).value().torso.translation().z();
+      }
+    }
     seen.before = t.scene().FindRobot(agent::Side::kLeft, 4).value().torso;
     seen.mode_before = t.scene().game().play_mode;
     t.Send(simspark::MoveAgent(4, agent::Side::kLeft, {1.0, 2.0, 0.4}, 90.0));
@@ -113,6 +130,12 @@ TEST_CASE("serve's monitor port: a trainer moves the robot and the ball and sets
 
   CHECK(result.end == "stopped");  // (killsim)
   CHECK(seen.robots == 1);
+  // Every meshed body of the robot (torso, head, 2 x upper arm, lower arm, thigh, shank, foot)
+  // and the ball; the head's mesh sits on the neck, 0.1-0.25 m above the torso centre.
+  CHECK(seen.meshes == 1 + 1 + 2 * 5 + 1);
+  CHECK(seen.left_heads == 1);
+  CHECK(seen.head_above_torso_m > 0.1);
+  CHECK(seen.head_above_torso_m < 0.25);
   // SimSpark's init placement of left #4 is (-9.7, 2.6), facing +x.
   CHECK(seen.before.translation().x() == Approx(-9.7).margin(0.02));
   CHECK(seen.before.translation().y() == Approx(2.6).margin(0.02));
