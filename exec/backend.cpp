@@ -58,6 +58,7 @@ WorkerPoolConfig LocalPoolConfig(const RunnerConfig& config) {
   c.max_attempts = std::max(1, config.max_attempts);
   c.record_problem = config.record_problem;
   c.stop = config.stop;
+  c.skip = config.skip;
   return c;
 }
 

@@ -61,6 +61,8 @@ struct RunnerConfig {
   /// A non-empty message if an exit-0 worker's record is unusable (retried like a crash).
   std::function<std::string(const WorkerJob& job, std::string_view record)> record_problem;
   const std::atomic<bool>* stop = nullptr;
+  /// Local only: true drops a job unstarted (WorkerPoolConfig::skip).
+  std::function<bool(const WorkerJob& job)> skip;
   // Slurm only.
   std::string job_name = "holowalk";
   std::string key_prefix = "job-";  ///< result-file keys: prefix + job tag

@@ -13,7 +13,7 @@ namespace league {
 namespace {
 
 protocols::SpeedTrialConfig TrialConfig(const SpeedRunConfig& c, double direction_deg,
-                                        std::uint64_t seed) {
+                                        std::uint64_t seed, const params::ParameterSet& set) {
   protocols::SpeedTrialConfig config;
   config.profile = c.profile;
   config.seed = seed;
@@ -22,7 +22,14 @@ protocols::SpeedTrialConfig TrialConfig(const SpeedRunConfig& c, double directio
   config.hold_heading = c.hold_heading;
   config.walk_s = c.seconds;
   config.stand_s = c.stand_seconds;
+  if (c.prepare_trial) c.prepare_trial(config, set);
   return config;
+}
+
+protocols::SpeedTrialResult RunTrial(const SpeedRunConfig& c,
+                                     const protocols::SpeedTrialConfig& config,
+                                     const agent::walk::WalkParams& walk) {
+  return c.run_trial ? c.run_trial(config, walk) : protocols::RunSpeedTrial(config, walk);
 }
 
 std::vector<DirectionTrials> PlayHere(const SpeedRunConfig& c, const params::WalkSource& walk,
@@ -41,7 +48,7 @@ std::vector<DirectionTrials> PlayHere(const SpeedRunConfig& c, const params::Wal
     for (int t = 0; t < c.trials; ++t) {
       // Trial t of every direction shares its seed, so directions see the same start poses.
       direction.trials.push_back(
-          protocols::RunSpeedTrial(TrialConfig(c, d, SpeedTrialSeed(c.seed, t)), set.walk));
+          RunTrial(c, TrialConfig(c, d, SpeedTrialSeed(c.seed, t), set), set.walk));
       progress.Add();
     }
     out.push_back(std::move(direction));
@@ -57,7 +64,7 @@ SpeedCampaignConfig CampaignConfig(const SpeedRunConfig& c, const params::WalkSo
   config.walk_source = c.walk_source;
   config.switching =
       walk.agent ? std::string(agent::behavior::SwitchingRuleName(walk.agent->switching)) : "";
-  config.profile = std::string(referee::ProfileName(c.profile));
+  config.profile = c.ProfileLabel();
   config.seed = c.seed;
   config.seconds = c.seconds;
   config.stand_seconds = c.stand_seconds;
@@ -76,6 +83,13 @@ std::vector<DirectionTrials> PlayStored(const SpeedRunConfig& c, const params::W
                                     SpeedTrialSeed(c.seed, t), set.meta.name, set.content_hash});
   }
   SpeedStore store = SpeedStore::OpenForWriting(c.db);
+  const auto migrate = [&walk](std::string_view kind, const std::string& set_name,
+                               const std::string& recorded) {
+    return walk.Migrated(kind, set_name, recorded);
+  };
+  if (const int migrated = store.MigrateHashes(walk.name, migrate))
+    log << fmt::format("speed: store {}: migrated {} recorded hashes to canonical content hashes\n",
+                       store.path(), migrated);
   const SpeedCampaign campaign = store.FindOrCreateCampaign(CampaignConfig(c, walk), c.build);
   const std::vector<SpeedTrial> trials = store.PlanTrials(campaign.id, plan);
   size_t stored = 0;
@@ -92,8 +106,8 @@ std::vector<DirectionTrials> PlayStored(const SpeedRunConfig& c, const params::W
   const SpeedPlaySummary summary = PlayMissingSpeedTrials(
       store, trials,
       [&](const SpeedTrial& t) {
-        return protocols::RunSpeedTrial(TrialConfig(c, t.plan.direction_deg, t.plan.seed),
-                                        set_of_direction.at(t.plan.direction)->walk);
+        const params::ParameterSet& set = *set_of_direction.at(t.plan.direction);
+        return RunTrial(c, TrialConfig(c, t.plan.direction_deg, t.plan.seed, set), set.walk);
       },
       play, log);
   if (summary.interrupted)
@@ -118,6 +132,10 @@ std::vector<DirectionTrials> PlayStored(const SpeedRunConfig& c, const params::W
 }
 
 }  // namespace
+
+std::string SpeedRunConfig::ProfileLabel() const {
+  return profile_label.empty() ? std::string(referee::ProfileName(profile)) : profile_label;
+}
 
 std::string DirectionLabel(double deg, bool turn) {
   if (turn) return "turn";

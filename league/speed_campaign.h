@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@
 #include "referee/physics_profile.h"
 
 namespace league {
+
+/// One trial of a walk's parameters, in holowalk's world or in a SimSpark server.
+using TrialRunner = std::function<protocols::SpeedTrialResult(const protocols::SpeedTrialConfig&,
+                                                            const agent::walk::WalkParams&)>;
 
 struct SpeedRunConfig {
   std::string walk_source;  ///< the name or path the user gave (stored with a campaign)
@@ -31,6 +36,17 @@ struct SpeedRunConfig {
   std::string db;     ///< the speed store; empty: none
   std::string build;  ///< stored with the campaign and every result
   const std::atomic<bool>* stop = nullptr;  ///< with a store: checked between trials
+  /// What the trials ran in, as stored and printed: the profile's name in holowalk's world,
+  /// "server VERSION" in a SimSpark server. Empty: the profile's name.
+  std::string profile_label;
+  /// Plays one trial: protocols::RunSpeedTrial (holowalk's world) when empty, or a SimSpark
+  /// server's runner (app/server_speed.h).
+  TrialRunner run_trial;
+  /// Called on each trial's configuration before it plays, with the set that walks (a replay
+  /// recorder attaches its observer); may be empty.
+  std::function<void(protocols::SpeedTrialConfig&, const params::ParameterSet&)> prepare_trial;
+
+  std::string ProfileLabel() const;
 };
 
 /// The trials of one direction, in trial order.

@@ -188,6 +188,9 @@ LearnPlan PlanRun(const LearnConfig& config) {
 
 // A new store gets the run; a store holding one resumes it if it is the same run.
 void OpenRun(LearnStore& store, const LearnPlan& plan, std::ostream& log) {
+  for (const auto& line : store.MigrateHashes(plan.task, plan.start))
+    log << fmt::format("learn: {}: migrated the recorded {} (canonical content hashes)\n",
+                       store.path(), line);
   const auto stored = store.Run();
   if (!stored) return store.CreateRun(plan.run, plan.fixed);
   const auto differ = store.ResumeConflicts(plan.run, plan.fixed);

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
+#include "params/learn_hashes.h"
 
 namespace params {
 namespace {
@@ -287,6 +288,10 @@ std::string LearnStore::Provenance() {
       g.generation + 1, run->generations, run->trials, g.evaluations, g.best_so_far_fitness,
       g.best_so_far_generation + 1, run->weighting, run->policy, run->start_set, run->profile,
       run->build);
+}
+
+std::vector<std::string> LearnStore::MigrateHashes(const Task& task, const ParameterSet& start) {
+  return MigrateLearnHashes(db_, task, start);
 }
 
 }  // namespace params

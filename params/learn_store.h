@@ -28,6 +28,9 @@
 
 namespace params {
 
+struct Task;
+struct ParameterSet;
+
 /// The run a store holds (learn_run): what is learned, from what, and how.
 struct LearnRunRecord {
   std::string task, task_origin, task_hash, task_text;
@@ -113,6 +116,10 @@ class LearnStore {
 
   /// A [meta] provenance sentence for the best set: task, seed, budget, fitness, build.
   std::string Provenance();
+
+  /// Rewrites the run's recorded hashes that denote `task` and `start` (and the fixed sets as the
+  /// shipped files are now) with their canonical ones (params/learn_hashes.h); one line each.
+  std::vector<std::string> MigrateHashes(const Task& task, const ParameterSet& start);
 
   const std::string& path() const { return db_.path(); }
 

@@ -100,7 +100,8 @@ struct Task {
   int poses = 4;       ///< drive-ball
   std::vector<OptimisedParameter> parameters;
   std::string origin;        ///< file it was read from
-  std::string content_hash;  ///< core::ContentHash of the file's text
+  std::string content_hash;  ///< the task's identity: its values (params/content_hash.h)
+  std::string text_hash;     ///< core::ContentHash of the file's text (stores before 2026-12-17)
 
   std::vector<std::string> Keys() const;
   /// Segments per trial (course segments, 1 sprint, `poses` drive-ball poses).
@@ -125,8 +126,8 @@ agent::walk::WalkParams ApplyCandidate(const Task& task, const agent::walk::Walk
 std::vector<double> CandidateVector(const Task& task, const agent::walk::WalkParams& walk);
 
 /// A parameter of a candidate that lies at (within `margin` of the range from) one of its
-/// task bounds: a sign that the optimum may lie beyond it (session 4 found every set learned
-/// within the first bounds on one).
+/// task bounds: a sign that the optimum may lie beyond it (every set learned within bounds v1
+/// sat on one).
 struct BoundContact {
   std::string key;
   double value = 0;

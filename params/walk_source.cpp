@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/fields.h"
 #include "core/text.h"
+#include "params/content_hash.h"
 #include "params/lookup.h"
 
 namespace params {
@@ -25,6 +26,24 @@ const ParameterSet& WalkSource::SetFor(double direction_deg, bool turn) const {
   for (const auto& s : agent->sets)
     if (s.role == role) return s.set;
   return agent->sets.front().set;
+}
+
+std::string WalkSource::Migrated(std::string_view kind, const std::string& set_name,
+                                 const std::string& recorded) const {
+  if (kind == "walk") {
+    return agent ? MigratedOrRecorded(HashedKind::kAgent, recorded,
+                                      {agent->agent_hash, agent->legacy_hash})
+                 : MigratedOrRecorded(HashedKind::kSet, recorded,
+                                      {set->content_hash, set->legacy_hash});
+  }
+  std::vector<const ParameterSet*> sets;
+  if (set) sets.push_back(&*set);
+  if (agent)
+    for (const auto& s : agent->sets) sets.push_back(&s.set);
+  for (const auto* s : sets)
+    if (s->meta.name == set_name)
+      return MigratedOrRecorded(HashedKind::kSet, recorded, {s->content_hash, s->legacy_hash});
+  return recorded;
 }
 
 namespace {

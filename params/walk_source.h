@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "params/agent_def.h"
 #include "params/parameter_set.h"
@@ -20,6 +21,12 @@ struct WalkSource {
 
   /// The set that walks in `direction_deg` (0 forward, 90 left), or turns in place.
   const ParameterSet& SetFor(double direction_deg, bool turn) const;
+
+  /// A hash a speed store recorded, read against this walk (params/content_hash.h): `kind` "walk"
+  /// (the campaign's walk hash) or "set" (a trial's set `set_name`); the canonical hash when the
+  /// recorded one denotes today's file, else the recorded one.
+  std::string Migrated(std::string_view kind, const std::string& set_name,
+                       const std::string& recorded) const;
 };
 
 /// A name is a parameter set when params/sets has it, else an agent (params/lookup.h); a path

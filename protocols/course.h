@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,6 +33,10 @@
 #include "agent/walk/walk_params.h"
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
+
+namespace referee {
+class Simulation;
+}  // namespace referee
 
 namespace protocols {
 
@@ -56,7 +61,9 @@ struct Course {
   std::string description;
   std::vector<CourseSegment> segments;
   std::string origin;        ///< file it was read from
-  std::string content_hash;  ///< core::ContentHash of the file's text
+  std::string content_hash;  ///< the course's identity: name, label and every segment's values
+                             ///< (params::CourseHash), not comments, layout or the description
+  std::string text_hash;     ///< core::ContentHash of the file's text (stores before 2026-12-17)
 
   double ActiveSeconds() const;  ///< sum of the active targets' durations
   double StopSeconds() const;    ///< sum of the stop targets' durations
@@ -76,6 +83,8 @@ struct CourseRunConfig {
   double reach_radius_m = 0.2;       ///< a target is reached within this (DESIGN 6.3)
   double jitter_position_m = 0.05;   ///< uniform +-, each of x and y (DESIGN 6.1)
   double jitter_heading_deg = 10.0;  ///< uniform +-
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const referee::Simulation&)> observer;
 };
 
 /// Raw measurements of one segment.

@@ -14,6 +14,10 @@
 #include "referee/field_model.h"
 #include "referee/physics_profile.h"
 
+namespace referee {
+class Simulation;
+}  // namespace referee
+
 namespace protocols {
 
 struct SpeedTrialConfig {
@@ -30,6 +34,8 @@ struct SpeedTrialConfig {
   double walk_s = 10.0;            ///< measured walking time
   double jitter_position_m = 0.05; ///< uniform +-, each of x and y (DESIGN 6.1)
   double jitter_heading_deg = 10.0;///< uniform +-
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const referee::Simulation&)> observer;
 };
 
 struct SpeedTrialResult {

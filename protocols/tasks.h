@@ -31,6 +31,8 @@ struct SprintConfig {
   uint64_t seed = 0;
   double stand_s = 1.0;
   double walk_s = 10.0;  ///< paper 5.2: ten seconds from a complete stop
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const referee::Simulation&)> observer;
 };
 
 struct SprintResult {
@@ -54,6 +56,8 @@ struct DriveBallConfig {
   double seconds = 15.0;        ///< paper 5.3
   double min_distance_m = 0.5;  ///< robot-ball start distance range (DESIGN 6.3)
   double max_distance_m = 2.0;
+  /// Called after every cycle (replays); may not change the run.
+  std::function<void(const referee::Simulation&)> observer;
 };
 
 struct DriveBallResult {
@@ -74,7 +78,7 @@ Eigen::Vector3d DriveBallStartPose(const DriveBallConfig& config);
 /// One driveBallToGoal2 run from the pose `config.seed` draws.
 DriveBallResult RunDriveBall(const DriveBallConfig& config, const agent::behavior::TaskWalkSets& sets);
 
-/// NOTE for the lead: a deliberately simple dribbling behaviour for the positioning task (to be
+/// Note: a deliberately simple dribbling behaviour for the positioning task (to be
 /// merged with agent/behavior/dribble.*): get behind the ball on the ball-goal line (going
 /// round it on the near side when in front of it, facing the ball within 1 m), then walk
 /// through it toward the goal at full speed, facing the goal.

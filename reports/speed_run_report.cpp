@@ -93,7 +93,7 @@ std::string RenderSpeedRunTable(const league::SpeedRunConfig& config,
   out += fmt::format(
       "walk `{}` ({}), {} profile, {:g} s from a complete stop, {} trial(s) per direction, "
       "seed {}{}\n",
-      walk.name, walk.hash, referee::ProfileName(config.profile), config.seconds, config.trials,
+      walk.name, walk.hash, config.ProfileLabel(), config.seconds, config.trials,
       config.seed,
       failures ? fmt::format(", {} trials ended by a physics failure", failures) : std::string());
   return out;
@@ -109,7 +109,7 @@ std::string RenderSpeedRunJson(const league::SpeedRunConfig& config,
     j["walk"] = walk.name;
     j["walk_hash"] = walk.hash;
     j["set"] = d.set_name;
-    j["profile"] = std::string(referee::ProfileName(config.profile));
+    j["profile"] = config.ProfileLabel();
     j["seed"] = config.seed;
     j["build"] = config.build;
     j["direction"] = d.label;

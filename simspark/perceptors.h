@@ -15,8 +15,11 @@
 //   (hear T self|DIR MSG)  (2011)  or  (hear TEAM T self|DIR MSG)  (0.6.7 on)
 //                                           -> heard
 // Perceptors and vision items holowalk has no place for (a toe's joint and FRP, mypos, an
-// unknown name) are skipped and listed in PerceptorMessage::skipped. A known perceptor with a
-// wrong shape or a bad value is a simspark::MessageError naming the byte offset and an excerpt.
+// unknown name) are skipped and listed in PerceptorMessage::skipped. A vision item the server
+// sends as (pol nan nan nan), which rcssserver3d does for what it cannot place (a line's
+// degenerate end, several times a minute in a 9 vs 9 game), is not seen this cycle and listed
+// there too ("See L (pol nan)"). A known perceptor with a wrong shape or a bad value (any other
+// number that is not finite) is a simspark::MessageError naming the byte offset and an excerpt.
 
 #include <optional>
 #include <string>
@@ -81,6 +84,16 @@ struct PerceptorExtras {
   int score_right = 0;
   /// Team label per heard message (PerceptorStyle::label_hear); missing entries write "unknown".
   std::vector<std::string> hear_teams;
+  /// Ground truth in vision messages, as rcssserver3d writes it with setSenseMyPos,
+  /// setSenseMyOrien and setSenseBallPos on (UT Austin Villa's optimisation set-up): appended to
+  /// See as (mypos x y z) (myorien DEG) (ballpos x y z), in the agent's team frame (the right
+  /// team's mirrored), mypos the head centre, myorien the head's facing (0 = +x).
+  struct SeeTruth {
+    Eigen::Vector3d my_pos_m = Eigen::Vector3d::Zero();
+    double my_orien_deg = 0.0;
+    Eigen::Vector3d ball_pos_m = Eigen::Vector3d::Zero();
+  };
+  std::optional<SeeTruth> see_truth;
 };
 
 /// A perceptor message as SimSpark writes it: numbers fixed-point with 2 decimals through float,

@@ -14,7 +14,7 @@ holowalk_test(serve DEPS holowalk::serve holowalk::params)
 holowalk_test(params DEPS holowalk::params)
 holowalk_test(league DEPS holowalk::league)
 holowalk_test(reports DEPS holowalk::reports holowalk::params)
-holowalk_test(app DEPS holowalk::reports)
+holowalk_test(app DEPS holowalk::reports holowalk::simspark)
 
 # Test support programs (not Catch2 tests). fake_worker is a scripted worker process for the
 # worker-pool tests, which find it through HOLOWALK_FAKE_WORKER.
@@ -39,4 +39,20 @@ if(NOT DEFINED HOLOWALK_TEST_FOLDERS OR "league" IN_LIST HOLOWALK_TEST_FOLDERS)
     target_compile_definitions(league_${stem} PRIVATE
       HOLOWALK_FAKE_GAME="$<TARGET_FILE:holowalk_fake_game>")
   endforeach()
+endif()
+
+# The real-server test runs `holowalk speed --server` (simspark tests do not otherwise need the
+# executable) and scripts/simspark-local.
+if(TARGET simspark_real_server_test)
+  add_dependencies(simspark_real_server_test holowalk)
+  target_link_libraries(simspark_real_server_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+
+# The libFuzzer target of the SimSpark protocol readers (tests/simspark/fuzz/protocol_fuzz.cpp
+# says how to run it); only with -DHOLOWALK_FUZZ=ON and clang.
+if(HOLOWALK_FUZZ)
+  add_executable(simspark_protocol_fuzz simspark/fuzz/protocol_fuzz.cpp)
+  target_link_libraries(simspark_protocol_fuzz PRIVATE holowalk::simspark)
+  target_link_options(simspark_protocol_fuzz PRIVATE -fsanitize=fuzzer)
+  holowalk_target_defaults(simspark_protocol_fuzz)
 endif()

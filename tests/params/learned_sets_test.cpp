@@ -1,4 +1,4 @@
-// Issue 5's checks on the committed learned parameter sets (params/sets/*.toml whose source is a
+// The checks on the committed learned parameter sets (params/sets/*.toml whose source is a
 // `holowalk learn` store under runs/learn/):
 // - each set is exactly the best candidate its store recorded, written into the task's start set;
 // - re-evaluating that candidate on its task (the task text stored with the run, so a later edit
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/sqlite.h"
+#include "params/content_hash.h"
 #include "params/evaluation.h"
 #include "params/parameter_set.h"
 #include "params/task.h"
@@ -64,7 +65,7 @@ std::string WithWalk(params::ParameterSet set, const agent::walk::WalkParams& wa
 TEST_CASE("every learned set is its store's best candidate and re-evaluates to its fitness",
           "[params][learn][learned]") {
   const auto sets = LearnedSets();
-  // The shipped sets of the paper's agents (issue 5) come from committed stores.
+  // The shipped sets of the paper's agents come from committed stores.
   REQUIRE(!sets.empty());
   for (const auto& learned : sets) {
     CAPTURE(learned.set.meta.name, learned.store.string());
@@ -80,7 +81,15 @@ TEST_CASE("every learned set is its store's best candidate and re-evaluates to i
     // The sets the run started from and kept fixed are still the shipped ones (a changed one,
     // e.g. sprint relearned under positioning, means the dependent set must be relearned).
     INFO("start set " << start_set << " changed since the run: relearn this set");
-    CHECK(params::LoadParameterSet(start_set).content_hash == run.ColumnText(3));
+    // Stores recorded legacy hashes before 2026-12-17: the recorded hash must denote the set as
+    // it is now (params/content_hash.h), canonical or legacy.
+    const auto denotes_now = [](const std::string& set_name, const std::string& recorded) {
+      const auto now = params::LoadParameterSet(set_name);
+      return params::MigratedHash(params::HashedKind::kSet, recorded,
+                                  {now.content_hash, now.legacy_hash})
+          .has_value();
+    };
+    CHECK(denotes_now(start_set, run.ColumnText(3)));
     auto has_fixed = db.Prepare(
         "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'learn_fixed_set'");
     REQUIRE(has_fixed.Step());
@@ -89,7 +98,7 @@ TEST_CASE("every learned set is its store's best candidate and re-evaluates to i
       while (fixed.Step()) {
         INFO("fixed " << fixed.ColumnText(0) << " set " << fixed.ColumnText(1)
                       << " changed since the run: relearn this set");
-        CHECK(params::LoadParameterSet(fixed.ColumnText(1)).content_hash == fixed.ColumnText(2));
+        CHECK(denotes_now(fixed.ColumnText(1), fixed.ColumnText(2)));
       }
     }
     auto last = db.Prepare(
@@ -194,7 +203,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
           "[params][learned][speed]") {
   // `holowalk speed --hold-heading`: the walk is steered every cycle (direction and heading),
   // so the heading stays within a few degrees and the walk stays on its line, where one fixed
-  // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk, session 3).
+  // command lets some sets turn by tens of degrees (DynamicRewards' sideways walk on course v2).
   for (const auto& learned : LearnedSets()) {
     for (const double direction : {0.0, 180.0, 90.0, -90.0}) {
       protocols::SpeedTrialConfig c;
@@ -205,7 +214,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
       const auto held = protocols::RunSpeedTrial(c, learned.set.walk);
       CAPTURE(learned.set.meta.name, direction, held.turned_deg, held.drift_m, held.speed_m_s);
       // Heading corrections can upset a walk learned without them (DynamicRewards forward and
-      // FaceForward backward fall in some trials; the issue 5 notes): a fallen trial says
+      // FaceForward backward fall in some trials; runs/learn/README.md): a fallen trial says
       // nothing about the heading. The soccer agents' course v1 sets do not fall.
       const std::string name = learned.set.meta.name;
       if (name == "goToTarget" || name == "sprint" || name == "positioning") CHECK_FALSE(held.fell());
@@ -222,7 +231,7 @@ TEST_CASE("holding the heading keeps every learned set facing its start heading"
 
 TEST_CASE("the shipped sets show the Table 2 patterns that hold here (fast: 4 x 10 s)",
           "[params][learned][speed]") {
-  // Issue 5's done-when, on fewer trials than runs/speeds/measure's 20 (the speeds' standard
+  // The learned sets' acceptance checks, on fewer trials than runs/speeds/measure's 20 (the speeds' standard
   // errors there are at most 0.004 m/s). The dynamic-reward sets' balance (fastest / slowest
   // at most 1.3) does not hold in this world (runs/learn/analysis/README.md): reported, not
   // checked.

@@ -1,4 +1,4 @@
-// Issue 4's acceptance checks for the `initial` set in holowalk's world, both physics
+// The acceptance checks for the `initial` set in holowalk's world, both physics
 // profiles: it walks 20 s in every direction and turns in place without falling (19 of 20
 // seeds), a robot pushed over while walking stands again within 10 s (9 of 10 each way), and
 // the fidelity suite's walk-speed part (fast against faithful within 10% in every direction). The CI variants run
@@ -115,8 +115,8 @@ double MeanRate(PhysicsProfileKind profile, const Motion& motion, int seeds, dou
   return sum / seeds;
 }
 
-// The issue's check is on the four walking directions. The turn rate is not part of it: it
-// differs more between the profiles (fast ~114 deg/s, faithful ~101 deg/s over 10 seeds).
+// The fidelity check (DESIGN 4) is on the four walking directions. The turn rate is not part of
+// it: it differs more between the profiles (fast ~114 deg/s, faithful ~101 deg/s over 10 seeds).
 void CheckSpeedFidelity(int seeds, double seconds) {
   for (const auto& motion : Motions()) {
     if (motion.turn) continue;

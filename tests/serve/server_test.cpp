@@ -5,6 +5,7 @@
 #include <future>
 #include <thread>
 
+#include "../support/transcript.h"
 #include "params/agent_def.h"
 #include "referee/world.h"
 #include "simspark/agent_client.h"
@@ -135,7 +136,7 @@ TEST_CASE("serve: two teams get sides and hear labels name the speaker's team", 
   const auto heard = listener.get();
   CHECK(r.agents == 2);
   CHECK(r.play_mode == agent::PlayMode::kBeforeKickOff);
-  // The speaker got the lowest free number on the left; the listener #3 on the right.
+  // The speaker (unum 0) got the lowest free number; the listener asked for #3.
   simspark::PerceptTracker talker, hearer;
   for (const auto& m : said) talker.Complete(simspark::ReadPerceptors(m));
   bool heard_label = false;
@@ -148,9 +149,11 @@ TEST_CASE("serve: two teams get sides and hear labels name the speaker's team", 
       heard_label = heard_label || p.hear_teams[i] == "Talkers";
     }
   }
-  CHECK(talker.side() == agent::Side::kLeft);
+  // The team that sent init first is left; under load either agent may be first.
+  REQUIRE(talker.side());
+  REQUIRE(hearer.side());
+  CHECK(*talker.side() != *hearer.side());
   CHECK(talker.unum() == 1);
-  CHECK(hearer.side() == agent::Side::kRight);
   CHECK(hearer.unum() == 3);
   CHECK(heard_label);
   // Every world percept has the 22 joints, SimSpark's time step and the score.
@@ -183,7 +186,7 @@ TEST_CASE("serve: an agent's bad message drops it with the offending bytes named
 
 TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[serve]") {
   serve::ServeConfig config = TestConfig(4);
-  config.lobby_timeout_s = 1.5;
+  config.lobby_timeout_s = 2.5;  // from the session's start: all four have tried by then
   config.max_cycles = 5;
   serve::Server server(config);
   auto run = [&](const std::string& team, int unum) {
@@ -194,18 +197,81 @@ TEST_CASE("serve: a third team and a taken number are refused in the lobby", "[s
       }
     });
   };
+  // The lobby takes the inits in the order they arrive: it runs before the agents connect, one
+  // at a time, so A and B are the session's teams.
+  auto session = std::async(std::launch::async, [&server] { return server.RunSession(); });
+  const auto gap = std::chrono::milliseconds(300);
   auto a = run("A", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto b = run("B", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto c = run("C", 1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(gap);
   auto d = run("A", 1);
-  const serve::SessionResult r = server.RunSession();
+  const serve::SessionResult r = session.get();
   a.get(), b.get(), c.get(), d.get();
   CHECK(r.agents == 2);
-  std::vector<std::string> ends;
-  for (const auto& s : server.slots()) ends.push_back(s->end);
-  CHECK_THAT(ends[2], Catch::Contains("a third team `C`"));
-  CHECK_THAT(ends[3], Catch::Contains("uniform number 1 of team `A` is taken"));
+  // Slots are in connection order, which load can change: look the refusals up by what they say.
+  std::string ends;
+  for (const auto& s : server.slots()) ends += s->end + "\n";
+  CHECK_THAT(ends, Catch::Contains("a third team `C`"));
+  CHECK_THAT(ends, Catch::Contains("uniform number 1 of team `A` is taken"));
+}
+
+TEST_CASE("serve: a real agent's transcript replayed against serve is understood", "[serve]") {
+  // The client side of tests/simspark/data/agent.txt (captured against rcssserver3d 0.7.1):
+  // scene + (syn), init, then 125 replies (joint velocities, a beam to (-3, 0, 0), says,
+  // (syn)), each sent after one percept, as the real agent did.
+  std::vector<std::string> sent;
+  for (const auto& line : test_support::ReadTranscript(test_support::AgentTranscriptPath()))
+    if (line.from_client) sent.push_back(line.payload);
+  REQUIRE(sent.size() == 127);
+  serve::ServeConfig config = TestConfig(1);
+  serve::Server server(config);
+  TorsoWatch watch;
+  server.SetMonitorHook(&watch);
+  auto agent = std::async(std::launch::async, [&] {
+    std::vector<std::string> got;
+    simspark::Connection c = simspark::Connection::Open({"127.0.0.1", server.agent_port()}, 5.0);
+    try {
+      for (const std::string& m : sent) {
+        c.Send(m);
+        got.push_back(*c.Receive(10.0));
+      }
+    } catch (const core::Error&) {
+    }
+    server.Stop();
+    return got;
+  });
+  const serve::SessionResult r = server.RunSession();
+  const std::vector<std::string> got = agent.get();
+  REQUIRE(got.size() == sent.size());
+  REQUIRE(server.slots().size() == 1);
+  // Never dropped for a message: at most for closing the connection at the end.
+  const std::string end = server.slots()[0]->end;
+  CHECK((end.empty() || end.find("closed the connection") != std::string::npos));
+  CHECK(server.slots()[0]->team == "holowalk");
+  CHECK(r.agents == 1);
+  // The beam of cycle 2 (BeforeKickOff) put the robot at (-3, 0).
+  REQUIRE(watch.now_m.size() == 1);
+  CHECK(watch.now_m[0].x() == Approx(-3.0).margin(0.1));
+  CHECK(watch.now_m[0].y() == Approx(0.0).margin(0.1));
+  simspark::PerceptTracker tracker;
+  int self_heard = 0, vision = 0;
+  for (const std::string& m : got) {
+    const simspark::PerceptorMessage p = simspark::ReadPerceptors(m);
+    tracker.Complete(p);
+    CHECK(p.joints == agent::kNumJoints);
+    vision += p.percept.vision.has_value();
+    for (size_t i = 0; i < p.percept.heard.size(); ++i) {
+      if (!p.percept.heard[i].self) continue;
+      ++self_heard;
+      CHECK_THAT(p.percept.heard[i].message, Catch::StartsWith("hw1."));
+      CHECK(p.hear_teams[i] == "holowalk");
+    }
+  }
+  CHECK(tracker.unum() == 1);
+  CHECK(tracker.side() == agent::Side::kLeft);
+  CHECK(self_heard >= 15);  // (say hw1.N) every 6th of 125 cycles
+  CHECK(vision >= 35);      // every third cycle once the world runs
 }
